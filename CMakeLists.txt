@@ -1,0 +1,105 @@
+cmake_minimum_required(VERSION 3.25)
+project(seatsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SEATSIM_TESTS "Build the test suite" ON)
+option(SEATSIM_BENCH "Build the Google Benchmark programs" ON)
+option(SEATSIM_WERROR "Treat warnings as errors" ON)
+set(SEATSIM_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined (hardening issue)")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(SEATSIM_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SEATSIM_SANITIZE)
+  add_compile_options(-fsanitize=${SEATSIM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SEATSIM_SANITIZE})
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# One static library per folder of src/ (one mechanism family each): src/<m>/*.cpp -> seatsim_<m>.
+# A folder with headers only becomes an INTERFACE library. Dependencies are declared here, in
+# the order a time step needs them, so the whole graph is on one screen.
+# ---------------------------------------------------------------------------------------------
+function(seatsim_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(srcs)
+    add_library(seatsim_${name} STATIC ${srcs})
+    target_include_directories(seatsim_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(seatsim_${name} PUBLIC ${M_DEPS})
+  else()
+    add_library(seatsim_${name} INTERFACE)
+    target_include_directories(seatsim_${name} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(seatsim_${name} INTERFACE ${M_DEPS})
+  endif()
+  set_property(GLOBAL APPEND PROPERTY SEATSIM_MODULES seatsim_${name})
+endfunction()
+
+configure_file(src/version.hpp.in ${PROJECT_BINARY_DIR}/generated/version.hpp @ONLY)
+
+seatsim_module(math      DEPS Eigen3::Eigen)
+seatsim_module(units     DEPS fmt::fmt)
+seatsim_module(crash     DEPS seatsim_math)
+seatsim_module(dynamics  DEPS seatsim_math)
+seatsim_module(occupant  DEPS seatsim_dynamics)
+seatsim_module(integrate DEPS seatsim_math)
+seatsim_module(contact   DEPS seatsim_math)
+seatsim_module(restraint DEPS seatsim_contact seatsim_math)
+seatsim_module(seat      DEPS seatsim_math)
+seatsim_module(injury    DEPS seatsim_math nlohmann_json::nlohmann_json fmt::fmt)
+seatsim_module(report    DEPS nlohmann_json::nlohmann_json fmt::fmt)
+seatsim_module(io        DEPS seatsim_units seatsim_math yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+seatsim_module(sim       DEPS seatsim_io seatsim_crash)
+target_include_directories(seatsim_io PUBLIC ${PROJECT_BINARY_DIR}/generated)
+
+# seatsim_core: all physics and I/O in one target for the CLI, the tests and the benches.
+get_property(_mods GLOBAL PROPERTY SEATSIM_MODULES)
+# For developing one part while others are mid-edit: -DSEATSIM_CORE_MODULES="math;units;io"
+# restricts seatsim_core to those modules (never set in `make`).
+set(SEATSIM_CORE_MODULES "" CACHE STRING "Restrict seatsim_core to these modules (development only)")
+if(SEATSIM_CORE_MODULES)
+  list(TRANSFORM SEATSIM_CORE_MODULES PREPEND seatsim_ OUTPUT_VARIABLE _mods)
+endif()
+add_library(seatsim_core INTERFACE)
+target_link_libraries(seatsim_core INTERFACE ${_mods} Threads::Threads)
+
+file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+if(SEATSIM_CORE_MODULES)
+  # Development builds of a subset leave out the commands of the modules not in it.
+  foreach(pair "injury:injury" "check:injury" "report:report")
+    string(REPLACE ":" ";" pair ${pair})
+    list(GET pair 0 cmd)
+    list(GET pair 1 mod)
+    if(NOT mod IN_LIST SEATSIM_CORE_MODULES)
+      list(REMOVE_ITEM cli_srcs ${PROJECT_SOURCE_DIR}/src/cli/${cmd}.cpp)
+    endif()
+  endforeach()
+endif()
+add_executable(seatsim ${cli_srcs})
+target_link_libraries(seatsim PRIVATE seatsim_core CLI11::CLI11)
+target_compile_definitions(seatsim PRIVATE SEATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_subdirectory(web)  # report front end: bundled at build time into seatsim_report
+
+if(SEATSIM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SEATSIM_BENCH)
+  add_subdirectory(bench)
+endif()

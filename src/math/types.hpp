@@ -1,0 +1,16 @@
+#pragma once
+// Fixed-size linear-algebra types used across seatsim. SI units throughout.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace seatsim {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using Quat = Eigen::Quaterniond;
+
+inline constexpr double kPi = 3.14159265358979323846;
+// Standard gravity, CGPM 1901 (also the value of SAE J211 and 14 CFR usage).
+inline constexpr double kStandardGravity = 9.80665;  // m/s^2
+
+}  // namespace seatsim

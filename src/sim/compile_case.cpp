@@ -1,0 +1,114 @@
+#include "sim/compile_case.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+
+namespace seatsim {
+namespace {
+
+Mat3 rotation_from_euler(double yaw, double pitch, double roll) {
+  // The paper's sequence (Fig. 2): psi about Z, theta about y', phi about x''.
+  return (Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
+          Eigen::AngleAxisd(roll, Vec3::UnitX()))
+      .toRotationMatrix();
+}
+
+std::optional<double> opt(const Case& c, const std::string& path) {
+  if (!c.present(path)) return std::nullopt;
+  return c.number(path);
+}
+
+SimulationSettings compile_simulation(const Case& c) {
+  SimulationSettings s;
+  s.duration = c.number("simulation.duration");
+  s.output_interval = c.number("simulation.output_interval");
+  s.integrator = c.text("simulation.integrator");
+  s.h_initial = c.number("simulation.time_step.initial");
+  s.h_min = c.number("simulation.time_step.min");
+  s.h_max = c.number("simulation.time_step.max");
+  s.rtol = c.number("simulation.tolerance.relative");
+  s.atol = c.number("simulation.tolerance.absolute");
+  s.output_units = c.text("simulation.output_units");
+  if (!(s.h_min <= s.h_initial)) c.fail("simulation.time_step.initial", "must not be smaller than time_step.min");
+  if (!(s.h_initial <= s.h_max)) c.fail("simulation.time_step.initial", "must not be larger than time_step.max");
+  if (s.output_interval > s.duration) c.fail("simulation.output_interval", "is longer than simulation.duration");
+  // A bound on the size of channels.csv: more rows than this is almost surely a typo (e.g. 1 us).
+  constexpr double kMaxRows = 2e6;
+  if (s.duration / s.output_interval > kMaxRows)
+    c.fail("simulation.output_interval",
+           fmt::format("would write {:.0f} rows (more than {:.0f}); use a longer interval",
+                       s.duration / s.output_interval, kMaxRows));
+  auto& o = s.outputs;
+  o.positions = c.flag("simulation.outputs.positions");
+  o.velocities = c.flag("simulation.outputs.velocities");
+  o.accelerations = c.flag("simulation.outputs.accelerations");
+  o.restraint = c.flag("simulation.outputs.restraint");
+  o.cushions = c.flag("simulation.outputs.cushions");
+  o.aircraft = c.flag("simulation.outputs.aircraft");
+  o.seat = c.flag("simulation.outputs.seat");
+  o.floor_reactions = c.flag("simulation.outputs.floor_reactions");
+  o.contacts = c.flag("simulation.outputs.contacts");
+  o.injury = c.flag("simulation.outputs.injury");
+  o.joints = c.flag("simulation.outputs.joints");
+  return s;
+}
+
+CrashModel compile_crash(const Case& c) {
+  CrashModel m;
+  PulseSpec spec;
+  const std::string& shape = c.text("crash.pulse.shape");
+  spec.shape = shape == "half_sine"   ? PulseShape::half_sine
+               : shape == "triangle"  ? PulseShape::triangle
+               : shape == "trapezoid" ? PulseShape::trapezoid
+                                      : PulseShape::none;
+  spec.peak = opt(c, "crash.pulse.peak");
+  spec.duration = opt(c, "crash.pulse.duration");
+  spec.velocity_change = opt(c, "crash.pulse.velocity_change");
+  spec.rise_time = opt(c, "crash.pulse.rise_time");
+  spec.fall_time = opt(c, "crash.pulse.fall_time");
+  spec.start_time = c.number("crash.pulse.start_time");
+  spec.azimuth = c.number("crash.pulse.direction.azimuth");
+  spec.elevation = c.number("crash.pulse.direction.elevation");
+  try {
+    m.pulse = make_pulse(spec);
+  } catch (const std::invalid_argument& e) {
+    c.fail("crash.pulse", e.what());
+  }
+  static const char* lin[3] = {"crash.acceleration.x", "crash.acceleration.y", "crash.acceleration.z"};
+  static const char* ang[3] = {"crash.acceleration.roll", "crash.acceleration.pitch", "crash.acceleration.yaw"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (c.present(lin[i])) m.linear_tables[i] = c.table(lin[i]);
+    if (c.present(ang[i])) m.angular_tables[i] = c.table(ang[i]);
+  }
+  m.initial_attitude = rotation_from_euler(c.number("crash.initial_attitude.yaw"), c.number("crash.initial_attitude.pitch"),
+                                           c.number("crash.initial_attitude.roll"));
+  m.initial_angular_velocity = Vec3(c.number("crash.initial_rates.roll"), c.number("crash.initial_rates.pitch"),
+                                    c.number("crash.initial_rates.yaw"));
+  if (c.present("crash.initial_velocity")) {
+    const auto v = c.vector("crash.initial_velocity");
+    m.initial_velocity = Vec3(v[0], v[1], v[2]);
+  } else {
+    // The aircraft moves along the impact vector with the pulse's velocity change, so that the
+    // pulse brings it to rest (a sled test's impact speed).
+    m.initial_velocity = pulse_velocity_change(m.pulse) * m.pulse.impact_direction;
+  }
+  m.gravity = c.number("crash.gravity");
+  return m;
+}
+
+}  // namespace
+
+Model compile_model(const Case& c) {
+  Model m;
+  m.name = c.present("name") ? c.text("name") : std::filesystem::path(c.file).stem().string();
+  m.description = c.text("description");
+  m.sim = compile_simulation(c);
+  m.crash = compile_crash(c);
+  m.trajectory = integrate_aircraft_motion(m.crash, m.sim.duration);
+  return m;
+}
+
+}  // namespace seatsim

@@ -1,0 +1,49 @@
+#pragma once
+// Runs a compiled Model from t = 0 to its duration and collects everything a run writes.
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "io/channels.hpp"
+#include "sim/model.hpp"
+
+namespace seatsim {
+
+enum class RunStatus { completed, failed, interrupted };
+const char* to_string(RunStatus s);
+
+struct Progress {
+  double t = 0.0, t_end = 0.0;  // simulated time, s
+  long steps = 0;
+  double wall_s = 0.0;
+};
+
+struct RunOptions {
+  // Called now and then from the driver (not from inside the right-hand side).
+  std::function<void(const Progress&)> on_progress;
+  // Set (to the signal number) by a SIGINT/SIGTERM handler; the run then stops cleanly.
+  const std::atomic<int>* interrupt = nullptr;
+};
+
+struct RunOutput {
+  RunStatus status = RunStatus::completed;
+  std::string failure;            // when not completed
+  int interrupt_signal = 0;
+  ChannelTable channels;
+  nlohmann::ordered_json summary;  // summary.json: no wall time, date, host or path
+  nlohmann::ordered_json model;    // model.json: static geometry
+  nlohmann::ordered_json timing;   // timing.json: wall times
+};
+
+RunOutput run_simulation(const Model& model, const RunOptions& options = {});
+
+// Writes channels.csv, summary.json, model.json and timing.json into dir (created if needed),
+// each atomically; summary.json last, so its presence means the set is complete.
+void write_outputs(const RunOutput& out, const std::filesystem::path& dir);
+
+// The human-readable summary printed at the end of `seatsim run`.
+std::string format_summary(const RunOutput& out, const std::string& unit_system);
+
+}  // namespace seatsim

@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# tests/<folder>/*.cpp -> test_<folder>, one gtest program per source folder (plus physics/ and
+# regression/), each linked against the whole core so a test may use any module it needs.
+file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${test_dirs})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(name ${dir} NAME)
+    file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+    if(srcs)
+      add_executable(test_${name} ${srcs})
+      target_link_libraries(test_${name} PRIVATE seatsim_core GTest::gtest GTest::gtest_main)
+      target_compile_definitions(test_${name} PRIVATE
+        SEATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SEATSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+      if(name STREQUAL "cli")
+        add_dependencies(test_${name} seatsim)
+      endif()
+      gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    endif()
+  endif()
+endforeach()

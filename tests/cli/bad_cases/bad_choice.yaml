@@ -1,0 +1,2 @@
+# expect: did you mean 'dormand_prince'?
+simulation: {integrator: dormand_prinse}

@@ -1,0 +1,2 @@
+# expect: simulation.output_interval: would write
+simulation: {duration: 10 s, output_interval: 1 us}

@@ -1,0 +1,2 @@
+# expect: 2:1: cockpit: unknown key
+cockpit: {}

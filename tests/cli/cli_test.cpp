@@ -1,0 +1,118 @@
+// The seatsim command as a user runs it: exit codes, messages, and outputs on disk.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+const std::string kSeatsim = std::string(SEATSIM_BINARY_DIR) + "/seatsim";
+const std::filesystem::path kSource = SEATSIM_SOURCE_DIR;
+
+struct Result {
+  int code;
+  std::string out;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = kSeatsim + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
+}
+
+std::filesystem::path tmpdir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("seatsim_cli_" + name + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+TEST(Cli, Version) {
+  const Result r = run("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("seatsim 0."), std::string::npos) << r.out;
+}
+
+TEST(Cli, EveryBrokenCaseExitsTwoWithItsMessageAndWritesNothing) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kSource / "tests/cli/bad_cases")) {
+    std::ifstream in(e.path());
+    std::string first;
+    std::getline(in, first);
+    ASSERT_EQ(first.rfind("# expect: ", 0), 0u) << e.path();
+    const std::string expect = first.substr(10);
+    const auto out = tmpdir("bad");
+    const Result r = run("run " + e.path().string() + " -o " + out.string());
+    EXPECT_EQ(r.code, 2) << e.path() << "\n" << r.out;
+    EXPECT_NE(r.out.find(expect), std::string::npos) << e.path() << "\nexpected: " << expect << "\ngot: " << r.out;
+    EXPECT_NE(r.out.find(e.path().string()), std::string::npos) << "message must name the file: " << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out)) << "bad input must not create " << out;
+    ++n;
+  }
+  EXPECT_GE(n, 15);
+}
+
+TEST(Cli, MissingCaseFileExitsTwo) {
+  const Result r = run("run /nonexistent/x.yaml -o " + tmpdir("missing").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("/nonexistent/x.yaml: no such file"), std::string::npos) << r.out;
+}
+
+TEST(Cli, RunWritesTheFourFilesAndQuietPrintsOnlyTheSummary) {
+  const auto out = tmpdir("run");
+  const Result r = run("run " + (kSource / "cases/cami-sled.yaml").string() + " -o " + out.string() + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"channels.csv", "summary.json", "model.json", "timing.json"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  EXPECT_EQ(r.out.find('\r'), std::string::npos) << "no progress bar when not on a terminal";
+  std::ifstream in(out / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_EQ(s["case"]["name"], "cami-sled");
+  const std::string text = s.dump();
+  for (const char* banned : {"wall", "host", "date", "/tmp"})
+    EXPECT_EQ(text.find(banned), std::string::npos) << "summary.json must not hold " << banned;
+  std::filesystem::remove_all(out);
+}
+
+TEST(Cli, SameCaseGivesByteIdenticalOutputs) {
+  const auto a = tmpdir("det_a"), b = tmpdir("det_b");
+  const std::string c = (kSource / "cases/cami-sled.yaml").string();
+  ASSERT_EQ(run("run " + c + " -q -o " + a.string()).code, 0);
+  ASSERT_EQ(run("run " + c + " -q -o " + b.string()).code, 0);
+  for (const char* f : {"channels.csv", "summary.json", "model.json"}) {
+    std::ifstream fa(a / f, std::ios::binary), fb(b / f, std::ios::binary);
+    const std::string sa((std::istreambuf_iterator<char>(fa)), {}), sb((std::istreambuf_iterator<char>(fb)), {});
+    EXPECT_EQ(sa, sb) << f;
+  }
+  std::filesystem::remove_all(a);
+  std::filesystem::remove_all(b);
+}
+
+TEST(Cli, ShowPrintsTheExpandedCaseThatParsesBack) {
+  const Result r = run("show " + (kSource / "cases/cami-sled.yaml").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("peak: 205.93965 m/s^2"), std::string::npos) << r.out;
+  const auto d = tmpdir("show");
+  std::filesystem::create_directories(d);
+  { std::ofstream(d / "expanded.yaml") << r.out; }
+  const Result again = run("show " + (d / "expanded.yaml").string());
+  EXPECT_EQ(again.code, 0) << again.out;
+  std::filesystem::remove_all(d);
+}
+
+TEST(Cli, CasesListsTheExamples) {
+  const Result r = run("cases");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("cami-sled"), std::string::npos) << r.out;
+}
+
+}  // namespace
