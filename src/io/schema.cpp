@@ -185,6 +185,122 @@ Field crash_section() {
       });
 }
 
+
+Field cushion(std::string key, std::string doc, std::string curve, std::string rate, std::string mu) {
+  Field fd = table("force_deflection", {dim::kLength, dim::kForce}, {"deflection", "force"},
+                   "Loading points 1, 2, 3 of the paper's Fig. 4 (exactly three rows): elastic below "
+                   "point 2, fourth-order unloading beyond it, the last slope continues beyond point 3.");
+  fd.default_text = std::move(curve);
+  return section(std::move(key), std::move(doc),
+                 {
+                     fd,
+                     bounded(quantity("rate_coefficient", dim::kInverseVelocity, std::move(rate),
+                                      "C of Eq. (3): F = Fs (1 + C d(delta)/dt)."),
+                             0.0, {}),
+                     bounded(quantity("friction", dim::kNone, std::move(mu), "Coulomb friction coefficient."), 0.0,
+                             5.0),
+                 });
+}
+
+Field occupant_section() {
+  return section(
+      "occupant", "Occupant description (category 7).",
+      {
+          choice("type", {"hybrid2_50th", "human_50th"}, "hybrid2_50th",
+                 "Built-in occupant: 50th-percentile Part 572 (Hybrid II) dummy or 50th-percentile civilian male."),
+          choice("joints", {"auto", "dummy", "human"}, "auto",
+                 "Joint model (paper, Joint Resistance); auto: dummy joints for the dummy, human for the human."),
+          positive(quantity("stature", dim::kLength, std::nullopt,
+                            "Scale the occupant to this stature (lengths by the stature ratio).")),
+          positive(quantity("mass", dim::kMass, std::nullopt,
+                            "Scale the occupant to this mass (masses by the mass ratio, inertias by m L^2).")),
+          section("position",
+                  "Initial seated position (paper Fig. 9): pitch of each segment about Y from the reference "
+                  "position (upright torso, upper arms along the torso, forearms and thighs horizontal, lower "
+                  "legs vertical); positive leans the segment's top forward. The seat then loads the cushions.",
+                  {
+                      quantity("pelvis_pitch", dim::kAngle, "0 deg", "Lower torso."),
+                      quantity("chest_pitch", dim::kAngle, "0 deg", "Upper torso."),
+                      quantity("head_pitch", dim::kAngle, "0 deg", "Head (the neck takes the mean of chest and head)."),
+                      quantity("upper_arm_pitch", dim::kAngle, "0 deg", "Upper arms."),
+                      quantity("forearm_pitch", dim::kAngle, "0 deg", "Forearms."),
+                      quantity("thigh_pitch", dim::kAngle, "0 deg", "Thighs."),
+                      quantity("leg_pitch", dim::kAngle, "0 deg", "Lower legs."),
+                  }),
+          bounded(quantity("settle_time", dim::kTime, "0.2 s",
+                           "Time the occupant is let settle under gravity into the seat before t = 0."),
+                  0.0, 5.0),
+          choice("force_application", {"contact_point", "mass_center"}, "contact_point",
+                 "Where cushion forces act: at the contact point (moments included) or, as the paper did, at "
+                 "the segment mass centre (the pan force on the pelvis midway between the hip joints)."),
+      });
+}
+
+Field seat_section() {
+  return section(
+      "seat", "Seat design data (category 6). Only the rigid seat is built: pan and back planes fixed to the aircraft.",
+      {
+          choice("type", {"rigid"}, "rigid", "Seat model."),
+          vector3("reference_point", dim::kLength, "[0, 0, 0]",
+                  "Seat reference point: where the pan and back cushion surfaces meet at the centreline, "
+                  "aircraft axes."),
+          quantity("pan_angle", dim::kAngle, "0 deg", "Pan cushion surface angle, front edge up positive."),
+          quantity("back_angle", dim::kAngle, "0 deg", "Back cushion surface angle from vertical, reclined aft positive."),
+          positive(quantity("pan_length", dim::kLength, "0.5 m", "Pan cushion surface depth, from the reference point forward.")),
+          positive(quantity("back_height", dim::kLength, "0.8 m", "Back cushion surface height from the reference point.")),
+          positive(quantity("width", dim::kLength, "0.5 m", "Width of pan and back.")),
+          positive(quantity("floor_height", dim::kLength, "0.43 m",
+                            "Height of the reference point above the floor plane.")),
+      });
+}
+
+Field cushions_section() {
+  // Defaults: data.md 5.2, a 75 mm polyurethane bottom cushion in the three-point form (an
+  // engineering estimate [D]; listed in the run's assumptions when used).
+  const std::string foam = "{units: [mm, N], points: [[10, 200], [50, 1200], [65, 10000]]}";
+  return section(
+      "cushions", "Cushion properties (category 4).",
+      {
+          cushion("pan", "Seat pan cushion.", foam, "0 s/m", "0.5"),
+          cushion("back", "Seat back cushion.", foam, "0 s/m", "0.5"),
+          // The floor: a shoe heel on a rigid floor; about 5 mm to carry a standing person's weight.
+          cushion("floor", "Floor under the feet.", "{units: [mm, N], points: [[2, 200], [5, 1000], [10, 10000]]}",
+                  "0 s/m", "0.5"),
+      });
+}
+
+
+Field restraint_section() {
+  Field strain = table("force_strain", {dim::kNone, dim::kForce}, {"strain", "force"},
+                       "Webbing loading points 1, 2, 3 (exactly three rows) of force against strain; unloading "
+                       "with the hysteresis of the paper's Fig. 4.");
+  // data.md 5.1 [R]/[D]: polyester webbing about 8 % elongation at 11.1 kN, taken linear.
+  strain.default_text = "{units: ['%', N], points: [[2, 2780], [4, 5560], [8, 11120]]}";
+  return section(
+      "restraint", "Restraint system (category 3): lap belt, diagonal shoulder belt or double harness.",
+      {
+          choice("type", {"none", "lap", "lap_diagonal_left", "lap_diagonal_right", "lap_double_harness"}, "none",
+                 "Configuration; lap_diagonal_left: the shoulder belt crosses the left shoulder."),
+          section("anchors", "Anchor points in aircraft axes (on the airframe or the rigid seat, which move together).",
+                  {
+                      vector3("A1", dim::kLength, std::nullopt, "Lap belt, left side."),
+                      vector3("A2", dim::kLength, std::nullopt, "Lap belt, right side."),
+                      vector3("A3", dim::kLength, std::nullopt, "Diagonal shoulder belt, or the left strap of a double harness."),
+                      vector3("A4", dim::kLength, std::nullopt, "Right strap of a double harness."),
+                  }),
+          section("webbing", "Webbing properties, every section.",
+                  {
+                      strain,
+                      bounded(quantity("rate_coefficient", dim::kInverseVelocity, "0 s/m", "C of Eq. (3) for the webbing."),
+                              0.0, {}),
+                      bounded(quantity("friction", dim::kNone, "0.3", "Coulomb friction between belt and body."), 0.0, 2.0),
+                  }),
+          bounded(quantity("slack", dim::kLength, "0 m", "Slack of each section, taken up after the occupant settles."),
+                  0.0, 1.0),
+          bounded(quantity("preload", dim::kForce, "0 N", "Preload of each section instead of slack."), 0.0, 5000.0),
+      });
+}
+
 Field build_schema() {
   Field root = section("", "A seatsim case file.",
                        {
@@ -192,6 +308,10 @@ Field build_schema() {
                            text("description", "", "Free text."),
                            simulation_section(),
                            crash_section(),
+                           occupant_section(),
+                           seat_section(),
+                           cushions_section(),
+                           restraint_section(),
                        });
   return root;
 }

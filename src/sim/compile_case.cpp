@@ -107,6 +107,8 @@ Model compile_model(const Case& c) {
   m.description = c.text("description");
   m.sim = compile_simulation(c);
   m.crash = compile_crash(c);
+  compile_occupant_and_seat(c, m);
+  compile_restraint(c, m);
   m.trajectory = integrate_aircraft_motion(m.crash, m.sim.duration);
   return m;
 }

@@ -7,5 +7,9 @@
 namespace seatsim {
 
 Model compile_model(const Case& c);
+// Occupant, rigid seat, cushions and floor; the initial position before settling.
+void compile_occupant_and_seat(const Case& c, Model& m);
+// Restraint configuration, anchors and webbing (free lengths fitted after settling).
+void compile_restraint(const Case& c, Model& m);
 
 }  // namespace seatsim

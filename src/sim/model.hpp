@@ -3,7 +3,11 @@
 #include <string>
 #include <vector>
 
+#include "contact/contact_model.hpp"
 #include "crash/aircraft_motion.hpp"
+#include "dynamics/occupant_model.hpp"
+#include "occupant/builtin_occupants.hpp"
+#include "restraint/restraint_system.hpp"
 
 namespace seatsim {
 
@@ -30,11 +34,33 @@ struct Assumption {
   std::string source;  // source tag or the reasoning
 };
 
+// Rigid seat (paper, "Seat Model": pan and back fixed relative to the aircraft), aircraft axes.
+struct RigidSeat {
+  Vec3 reference_point = Vec3::Zero();  // m
+  double pan_angle = 0.0, back_angle = 0.0;  // rad
+  double pan_length = 0.5, back_height = 0.8, width = 0.5, floor_height = 0.42;  // m
+  int pan_plane = -1, back_plane = -1, floor_plane = -1;  // indices in ContactModel::planes
+};
+
 struct Model {
   std::string name, description;
   SimulationSettings sim;
   CrashModel crash;
   AircraftTrajectory trajectory;  // tabulated aircraft motion over [0, duration]
+  // ---- occupant, seat and contacts ---------------------------------------------------------
+  std::string occupant_type;      // "hybrid2_50th" | "human_50th"
+  OccupantModel occupant;
+  SeatedPosture posture;          // before settling; pelvis position from the seat geometry
+  double settle_time = 0.2;       // s
+  RigidSeat seat;
+  ContactModel contact;
+  // ---- restraint --------------------------------------------------------------------------
+  bool has_restraint = false;
+  RestraintModel restraint;
+  std::array<Vec3, kBeltSectionCount> anchors{};  // A1..A4, aircraft axes, m
+  double belt_slack = 0.0, belt_preload = 0.0;    // m, N (fitted after settling)
+  std::array<double, 3> belt_strain{}, belt_force{};  // webbing loading points (-, N)
+  double belt_rate_coefficient = 0.0;                 // s/m
   std::vector<Assumption> assumptions;
 };
 

@@ -5,7 +5,15 @@
 #include <chrono>
 #include <cmath>
 
+#include "dynamics/inverse_dynamics.hpp"
+#include "dynamics/kinematics.hpp"
+#include "injury/compute_injury.hpp"
+#include "injury/j211_filter.hpp"
+#include "integrate/integrate.hpp"
 #include "io/atomic_file.hpp"
+#include "report/write_report.hpp"
+#include "sim/record.hpp"
+#include "sim/step.hpp"
 #include "version.hpp"
 
 namespace seatsim {
@@ -22,32 +30,6 @@ const char* to_string(RunStatus s) {
 namespace {
 
 using json = nlohmann::ordered_json;
-constexpr double kRadToDeg = 180.0 / kPi;
-
-// Paper's Euler angles (psi about Z, theta about y', phi about x'') of R = Rz Ry Rx.
-Vec3 yaw_pitch_roll(const Mat3& r) {
-  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
-  return {std::atan2(r(1, 0), r(0, 0)) + 0.0, pitch + 0.0, std::atan2(r(2, 1), r(2, 2)) + 0.0};
-}
-
-// Channel group 6 of the paper: aircraft displacement, velocity and acceleration.
-void add_aircraft_columns(std::vector<std::string>& names) {
-  for (const char* n : {"aircraft_x_m", "aircraft_y_m", "aircraft_z_m", "aircraft_vx_m_s", "aircraft_vy_m_s",
-                        "aircraft_vz_m_s", "aircraft_ax_g", "aircraft_ay_g", "aircraft_az_g", "aircraft_pulse_g",
-                        "aircraft_yaw_deg", "aircraft_pitch_deg", "aircraft_roll_deg"})
-    names.emplace_back(n);
-}
-
-void append_aircraft_row(const Model& m, double t, std::vector<double>& v) {
-  AircraftState a;
-  evaluate_aircraft(m.crash, m.trajectory, t, a);
-  const Vec3 e = yaw_pitch_roll(a.rotation);
-  const double g = kStandardGravity;
-  for (double x : {a.position.x(), a.position.y(), a.position.z(), a.velocity.x(), a.velocity.y(), a.velocity.z(),
-                   a.body_acceleration.x() / g, a.body_acceleration.y() / g, a.body_acceleration.z() / g,
-                   pulse_magnitude(m.crash.pulse, t) / g, e[0] * kRadToDeg, e[1] * kRadToDeg, e[2] * kRadToDeg})
-    v.push_back(x + 0.0);  // + 0.0 turns -0 into 0 in the CSV
-}
 
 json assumptions_json(const Model& m) {
   json a = json::array();
@@ -55,65 +37,327 @@ json assumptions_json(const Model& m) {
   return a;
 }
 
+json vec_json(const Vec3& v) { return json::array({v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}); }
+
+json plane_json(const std::string& name, const Plane& p) {
+  json j = {{"name", name}, {"point_m", vec_json(p.point)}, {"normal", vec_json(p.normal)}};
+  if (p.bounded) {
+    j["u_axis"] = vec_json(p.axis_u);
+    j["half_extent_m"] = {p.half_u, p.half_v};
+  }
+  return j;
+}
+
+// model.json: the run's static geometry, so a report or a script can draw the run.
 json model_json(const Model& m) {
   json j;
   j["frame"] = "aircraft: x forward, y left, z up, m";
-  j["crash"] = {{"pulse_shape", to_string(m.crash.pulse.shape)},
-                {"impact_direction", {m.crash.pulse.impact_direction.x(), m.crash.pulse.impact_direction.y(),
-                                      m.crash.pulse.impact_direction.z()}}};
+  json segs = json::array();
+  for (int s = 0; s < kNumSegments; ++s) {
+    json surf = json::array();
+    for (const BodySurface& b : m.occupant.surfaces) {
+      if (b.segment != s) continue;
+      const Mat3 r = b.orientation.toRotationMatrix();
+      const char* shape = b.shape == ContactShape::kEllipsoid ? "ellipsoid" : b.shape == ContactShape::kSphere ? "sphere" : "cylinder";
+      surf.push_back({{"name", std::string(b.name)}, {"shape", shape}, {"semi_axes_m", vec_json(b.semi_axes)},
+                      {"offset_m", vec_json(b.offset)},
+                      {"rotation", json::array({vec_json(r.row(0)), vec_json(r.row(1)), vec_json(r.row(2))})}});
+    }
+    segs.push_back({{"name", std::string(kSegmentLayout[static_cast<std::size_t>(s)].name)},
+                    {"mass_kg", m.occupant.segments[static_cast<std::size_t>(s)].mass},
+                    {"surfaces", surf}});
+  }
+  j["occupant"] = {{"type", m.occupant_type}, {"mass_kg", total_mass(m.occupant)}};
+  j["segments"] = segs;
+  json joints = json::array();
+  for (int k = 0; k < kNumJoints; ++k)
+    joints.push_back({{"name", std::string(kJointNames[static_cast<std::size_t>(k)])},
+                      {"parent", std::string(kSegmentLayout[static_cast<std::size_t>(kSegmentLayout[static_cast<std::size_t>(k + 1)].parent)].name)},
+                      {"child", std::string(kSegmentLayout[static_cast<std::size_t>(k + 1)].name)},
+                      {"in_parent_m", vec_json(m.occupant.joints[static_cast<std::size_t>(k)].in_parent)}});
+  j["joints"] = joints;
+  const auto& planes = m.contact.planes;
+  j["seat"] = {{"type", "rigid"},
+               {"reference_point_m", vec_json(m.seat.reference_point)},
+               {"planes", json::array({plane_json("pan", planes[static_cast<std::size_t>(m.seat.pan_plane)].plane),
+                                       plane_json("back", planes[static_cast<std::size_t>(m.seat.back_plane)].plane)})}};
+  const Plane& fl = planes[static_cast<std::size_t>(m.seat.floor_plane)].plane;
+  j["floor"] = {{"point_m", vec_json(fl.point)}, {"normal", vec_json(fl.normal)}};
+  j["cabin_planes"] = json::array();
+  if (m.has_restraint) {
+    static const char* names[kBeltSectionCount] = {"A1", "A2", "A3", "A4"};
+    json anchors = json::object();
+    json sections = json::array();
+    for (int s = 0; s < kBeltSectionCount; ++s) {
+      if (!section_active(m.restraint.configuration, s)) continue;
+      const int a = m.restraint.sections[static_cast<std::size_t>(s)].anchor;
+      anchors[names[a]] = vec_json(m.anchors[static_cast<std::size_t>(a)]);
+      sections.push_back({{"name", std::string(s == 0 ? "lap_left" : s == 1 ? "lap_right" : s == 2 ? "shoulder" : "shoulder_right")},
+                          {"from", names[a]}, {"to", "B"},
+                          {"free_length_m", m.restraint.sections[static_cast<std::size_t>(s)].webbing.free_length}});
+    }
+    j["belts"] = {{"configuration", m.restraint.configuration == RestraintConfiguration::lap ? "lap"
+                                   : m.restraint.configuration == RestraintConfiguration::lap_double_harness ? "lap_double_harness"
+                                   : m.restraint.configuration == RestraintConfiguration::lap_diagonal_left ? "lap_diagonal_left"
+                                                                                                             : "lap_diagonal_right"},
+                  {"anchors", anchors}, {"sections", sections}};
+  }
   return j;
+}
+
+IntegratorSettings integrator_settings(const Model& m) {
+  IntegratorSettings s;
+  s.method = m.sim.integrator == "dormand_prince" ? IntegrationMethod::dormand_prince : IntegrationMethod::adams_moulton;
+  s.h_initial = m.sim.h_initial;
+  s.h_min = m.sim.h_min;
+  s.h_max = m.sim.h_max;
+  s.rtol = m.sim.rtol;
+  s.atol = m.sim.atol;
+  return s;
+}
+
+// Fills the evaluated state of d at time t from a state vector: forces, accelerations, reactions.
+void evaluate_outputs(const Model& m, SimData& d, double t, const SimState& y) {
+  SimState scratch;
+  evaluate_step(m, d, t, y, scratch);
+  compute_accelerations_and_reactions(m.occupant, d.occupant, Vec3(0, 0, -m.crash.gravity));
+}
+
+// Samples outputs on the fixed grids inside each accepted step, and watches for trouble.
+struct Recorder {
+  const Model& m;
+  SimData& d;
+  const RunOptions& opt;
+  ChannelTable& table;
+  ChannelSet& injury;
+  std::size_t n_rows, n_injury;
+  std::size_t next_row = 0, next_sample = 0;
+  long steps = 0;
+  std::chrono::steady_clock::time_point wall0{};
+  RunStatus status = RunStatus::completed;
+  std::string message{};
+  int signal = 0;
+
+  double row_time(std::size_t i) const { return std::min(static_cast<double>(i) * m.sim.output_interval, m.sim.duration); }
+  double sample_time(std::size_t i) const { return static_cast<double>(i) * injury.dt_s; }
+
+  void record_until(double t_end, const auto& interpolate) {
+    SimState y;
+    while (next_row < n_rows && row_time(next_row) <= t_end) {
+      interpolate(row_time(next_row), y);
+      evaluate_outputs(m, d, row_time(next_row), y);
+      append_channel_row(m, d, row_time(next_row), table);
+      ++next_row;
+    }
+    while (next_sample < n_injury && sample_time(next_sample) <= t_end) {
+      interpolate(sample_time(next_sample), y);
+      evaluate_outputs(m, d, sample_time(next_sample), y);
+      store_injury_sample(m, d, next_sample, injury);
+      ++next_sample;
+    }
+  }
+
+  template <class View>
+  bool on_step(const View& v) {
+    ++steps;
+    if (!v.y().allFinite()) {
+      status = RunStatus::failed;
+      message = fmt::format("non-finite state at t = {} s", v.t());
+      return false;
+    }
+    record_until(v.t(), [&](double t, SimState& y) { v.interpolate(t, y); });
+    if (opt.interrupt && opt.interrupt->load() != 0) {
+      status = RunStatus::interrupted;
+      signal = opt.interrupt->load();
+      message = fmt::format("interrupted by signal {} at t = {} s", signal, v.t());
+      return false;
+    }
+    if (opt.on_progress && steps % 200 == 0)
+      opt.on_progress({v.t(), m.sim.duration, steps,
+                       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()});
+    return true;
+  }
+};
+
+struct SettleObserver {
+  const RunOptions& opt;
+  template <class View>
+  bool on_step(const View&) {
+    return !(opt.interrupt && opt.interrupt->load() != 0);
+  }
+};
+
+json peak_json(const ChannelSet& rec, Channel x, Channel y, Channel z, int cfc, std::size_t n) {
+  std::array<std::vector<double>, 3> f;
+  const Channel cs[3] = {x, y, z};
+  for (int k = 0; k < 3; ++k) {
+    const auto& raw = rec[cs[k]];
+    const std::span<const double> used(raw.data(), n);
+    f[static_cast<std::size_t>(k)] = n > 2 ? filter_j211(used, rec.dt_s, cfc) : std::vector<double>(used.begin(), used.end());
+  }
+  double px = 0, py = 0, pz = 0, pr = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    px = std::max(px, std::abs(f[0][i]));
+    py = std::max(py, std::abs(f[1][i]));
+    pz = std::max(pz, std::abs(f[2][i]));
+    pr = std::max(pr, std::sqrt(f[0][i] * f[0][i] + f[1][i] * f[1][i] + f[2][i] * f[2][i]));
+  }
+  const double g = kStandardGravity;
+  return {{"x_g", px / g}, {"y_g", py / g}, {"z_g", pz / g}, {"resultant_g", pr / g}};
 }
 
 }  // namespace
 
-RunOutput run_simulation(const Model& m, const RunOptions& opt) {
+RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunOutput out;
-  auto& ch = out.channels;
-  ch.names.emplace_back("time_s");
-  if (m.sim.outputs.aircraft) add_aircraft_columns(ch.names);
-  const std::size_t n_rows = static_cast<std::size_t>(std::floor(m.sim.duration / m.sim.output_interval + 1e-9)) + 1;
-  ch.values.reserve(n_rows * ch.names.size());
+  Model m = model_in;  // completed below by the initial-position procedure, then const
+  SimData d;
+  d.contact = make_contact_state(m.contact);
+  d.surface_motion.assign(m.contact.surfaces.size(), RigidMotion{});
+  place_seated(m.occupant, m.posture, d.occupant);
+  const IntegratorSettings settings = integrator_settings(m);
+  json settle_json;
 
-  // The occupant is not built yet: this run computes the crash conditions only (the aircraft's
-  // motion, tabulated by RK4 at 10 us), and says so.
-  long steps = static_cast<long>(m.trajectory.t.size()) - 1;
-  for (std::size_t i = 0; i < n_rows; ++i) {
-    if (opt.interrupt && opt.interrupt->load() != 0) {
-      out.status = RunStatus::interrupted;
-      out.interrupt_signal = opt.interrupt->load();
-      out.failure = fmt::format("interrupted by signal {} at t = {} s", out.interrupt_signal,
-                                static_cast<double>(i) * m.sim.output_interval);
-      break;
+  // ---- initial position (paper, "Program Input and Initialization"): the weight loads the
+  // cushions and floor in the aircraft at rest at its t = 0 attitude (a damped settle).
+  SimState y = pack_state(d.occupant);
+  if (m.settle_time > 0.0) {
+    d.crash_active = false;
+    d.t_last_accept = -m.settle_time;
+    SimSystem sys{m, d};
+    SettleObserver so{opt};
+    SimState y_end;
+    const IntegrationResult r = integrate(sys, settings, -m.settle_time, y, 0.0, so, y_end);
+    settle_json = {{"time_s", m.settle_time}, {"steps", r.steps}, {"status", r.message}};
+    if (r.status != IntegrationStatus::completed) {
+      out.status = (r.status == IntegrationStatus::stopped) ? RunStatus::interrupted : RunStatus::failed;
+      out.failure = "while settling the occupant into the seat: " + r.message;
+      if (opt.interrupt) out.interrupt_signal = opt.interrupt->load();
     }
-    const double t = std::min(static_cast<double>(i) * m.sim.output_interval, m.sim.duration);
-    ch.values.push_back(t);
-    if (m.sim.outputs.aircraft) append_aircraft_row(m, t, ch.values);
-    if (opt.on_progress && (i % 64 == 0 || i + 1 == n_rows)) {
-      Progress p{t, m.sim.duration, steps,
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()};
-      opt.on_progress(p);
-    }
+    y = y_end;
+    settle_json["residual_speed_m_s"] = y.tail<kNv>().head<3>().norm();
+  }
+  d.occupant.q = y.head<kNq>();
+  set_uniform_velocity(d.occupant, m.crash.initial_attitude * m.crash.initial_velocity);
+  compute_kinematics(m.occupant, d.occupant);
+  y = pack_state(d.occupant);
+  if (m.has_restraint) {
+    d.crash_active = false;  // the aircraft's t = 0 pose
+    SimState scratch;
+    evaluate_step(m, d, 0.0, y, scratch);
+    fit_belts(m, d);
   }
 
-  const double t_reached = ch.rows() ? ch.values[(ch.rows() - 1) * ch.names.size()] : 0.0;
+  // ---- the crash --------------------------------------------------------------------------
+  d.crash_active = true;
+  d.t_last_accept = 0.0;
+  ChannelTable& table = out.channels;
+  table.names = channel_names(m);
+  const std::size_t n_rows = static_cast<std::size_t>(std::floor(m.sim.duration / m.sim.output_interval + 1e-9)) + 1;
+  table.values.reserve(n_rows * table.names.size());
+  ChannelSet injury_record;
+  const std::size_t n_injury = static_cast<std::size_t>(std::floor(m.sim.duration / injury_record.dt_s + 1e-9)) + 1;
+  prepare_injury_record(m, n_injury, injury_record);
+  Recorder rec{m, d, opt, table, injury_record, n_rows, n_injury};
+  rec.wall0 = wall0;
+  IntegrationResult result;
+  if (out.status == RunStatus::completed) {
+    rec.record_until(0.0, [&](double, SimState& yy) { yy = y; });
+    SimSystem sys{m, d};
+    SimState y_end;
+    result = integrate(sys, settings, 0.0, y, m.sim.duration, rec, y_end);
+    if (rec.status != RunStatus::completed) {
+      out.status = rec.status;
+      out.failure = rec.message;
+      out.interrupt_signal = rec.signal;
+    } else if (result.status != IntegrationStatus::completed) {
+      out.status = RunStatus::failed;
+      out.failure = result.message;
+    }
+  }
+  const double t_reached = table.rows() ? table.values[(table.rows() - 1) * table.names.size()] : 0.0;
+
+  // ---- summary.json ---------------------------------------------------------------------------
   json& s = out.summary;
   s["seatsim_version"] = kVersion;
   s["case"] = {{"name", m.name}, {"description", m.description}};
   s["status"] = to_string(out.status);
   if (out.status != RunStatus::completed) s["failure"] = out.failure;
   s["duration_s"] = t_reached;
-  s["solver"] = {{"method", "aircraft motion only: classical RK4 at a fixed 10 us"},
-                 {"steps", steps},
-                 {"rhs_evaluations", 4 * steps},
-                 {"rejected_steps", 0}};
+  s["solver"] = {{"method", m.sim.integrator},
+                 {"steps", result.steps},
+                 {"rhs_evaluations", result.rhs_evaluations},
+                 {"rejected_steps", result.rejected_steps}};
+  if (!settle_json.is_null()) s["settling"] = settle_json;
   s["crash"] = {{"pulse_shape", to_string(m.crash.pulse.shape)},
                 {"pulse_peak_g", m.crash.pulse.peak / kStandardGravity},
                 {"pulse_duration_s", m.crash.pulse.duration},
                 {"pulse_velocity_change_m_s", pulse_velocity_change(m.crash.pulse)},
                 {"initial_speed_m_s", m.crash.initial_velocity.norm()}};
-  s["warnings"] = json::array({"the occupant model is not built yet: this run computes the crash conditions "
-                               "(aircraft motion) only"});
+  // Criteria and peaks come from the 20 kHz record up to where the run got.
+  const std::size_t n_done = rec.next_sample;
+  if (n_done > 8) {
+    ChannelSet used = injury_record;
+    for (auto& v : used.values)
+      if (!v.empty()) v.resize(n_done);
+    json peaks;
+    peaks["head"] = peak_json(used, Channel::kHeadAx, Channel::kHeadAy, Channel::kHeadAz, kDefaultCfc[0], n_done);
+    peaks["chest"] = peak_json(used, Channel::kChestAx, Channel::kChestAy, Channel::kChestAz, kDefaultCfc[1], n_done);
+    peaks["pelvis"] = peak_json(used, Channel::kPelvisAx, Channel::kPelvisAy, Channel::kPelvisAz, kDefaultCfc[2], n_done);
+    peaks["cfc"] = {{"head", kDefaultCfc[0]}, {"chest", kDefaultCfc[1]}, {"pelvis", kDefaultCfc[2]},
+                    {"note", "SAE J211-1 filtered, segment axes, SAE J211 signs, accelerometer reading (gravity included)"}};
+    s["peaks"] = peaks;
+    InjuryOptions io;
+    // Head strikes: contact events of the head surface that begin with a normal approach speed of
+    // at least 1 m/s (assumption: slower contacts, such as a head resting on the seat back, are
+    // not impacts); HIC is also computed over their intervals.
+    constexpr double kStrikeSpeed = 1.0;  // m/s
+    for (const ContactEvent& e : d.contact.events)
+      if (m.contact.surfaces[static_cast<std::size_t>(e.surface)].name == "head" && e.impact_velocity >= kStrikeSpeed)
+        io.head_contact_intervals.emplace_back(e.start_time, std::isnan(e.end_time) ? t_reached : e.end_time);
+    const InjuryResults ir = compute_injury(used, io);
+    // summary.json `injury` holds plain numbers (criteria and their times); the rest of the
+    // injury module's report (case names, Brinkley detail, what could not be computed) goes to
+    // `injury_details`.
+    json inj = json::object(), details = json::object();
+    const nlohmann::json all = to_json(ir);
+    for (auto it = all.cbegin(); it != all.cend(); ++it) (it->is_number() ? inj : details)[it.key()] = *it;
+    s["injury"] = inj;
+    s["injury_details"] = details;
+    if (m.has_restraint) {
+      json pt;
+      auto peak_of = [&](Channel c) {
+        double p = 0;
+        for (double v : filter_j211(used[c], used.dt_s, kDefaultCfc[6])) p = std::max(p, v);
+        return p;
+      };
+      pt["lap_left"] = peak_of(Channel::kLapLeftTension);
+      pt["lap_right"] = peak_of(Channel::kLapRightTension);
+      if (used.has(Channel::kShoulderTension)) pt["shoulder"] = peak_of(Channel::kShoulderTension);
+      if (used.has(Channel::kShoulderLeftTension)) {
+        pt["shoulder_left"] = peak_of(Channel::kShoulderLeftTension);
+        pt["shoulder_right"] = peak_of(Channel::kShoulderRightTension);
+      }
+      s["restraint"] = {{"peak_tension_N", pt}, {"cfc", kDefaultCfc[6]},
+                        {"submarining", d.restraint.submarining.occurred}};
+      if (d.restraint.submarining.occurred) s["restraint"]["submarining_time_s"] = d.restraint.submarining.time;
+    }
+  }
+  json contacts = json::array();
+  for (const ContactEvent& e : d.contact.events) {
+    contacts.push_back({{"surface", m.contact.surfaces[static_cast<std::size_t>(e.surface)].name},
+                        {"plane", m.contact.planes[static_cast<std::size_t>(e.plane)].name},
+                        {"t_first_s", e.start_time},
+                        {"t_end_s", std::isnan(e.end_time) ? json(nullptr) : json(e.end_time)},
+                        {"normal_velocity_m_s", e.impact_velocity},
+                        {"peak_force_N", e.peak_force},
+                        {"point_m", vec_json(e.impact_point)}});
+  }
+  s["contacts"] = contacts;
+  json warnings = json::array();
+  if (d.contact.dropped_events) warnings.push_back(fmt::format("{} contact events not stored", d.contact.dropped_events));
+  s["warnings"] = warnings;
   s["assumptions"] = assumptions_json(m);
   out.model = model_json(m);
   out.timing = {{"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()}};
@@ -126,6 +370,8 @@ void write_outputs(const RunOutput& out, const std::filesystem::path& dir) {
   write_file_atomic(dir / "model.json", out.model.dump(2) + "\n");
   write_file_atomic(dir / "timing.json", out.timing.dump(2) + "\n");
   write_file_atomic(dir / "summary.json", out.summary.dump(2) + "\n");
+  // report.html is drawn from the three files alone, as `seatsim report DIR` does.
+  write_report(dir);
 }
 
 std::string format_summary(const RunOutput& out, const std::string& units) {
@@ -145,6 +391,28 @@ std::string format_summary(const RunOutput& out, const std::string& units) {
                      c.value("pulse_shape", ""), c.value("pulse_peak_g", 0.0), c.value("pulse_duration_s", 0.0),
                      english ? dv / 0.3048 : dv, english ? "ft/s" : "m/s", english ? v0 / 0.3048 : v0,
                      english ? "ft/s" : "m/s");
+  }
+  const double lbf = 4.4482216152605;
+  if (s.contains("peaks")) {
+    r += "  peaks (J211-filtered, g):      x       y       z   resultant\n";
+    for (const char* seg : {"head", "chest", "pelvis"}) {
+      const auto& p = s["peaks"][seg];
+      r += fmt::format("    {:<8} {:>20.2f} {:>7.2f} {:>7.2f} {:>9.2f}\n", seg, p.value("x_g", 0.0), p.value("y_g", 0.0),
+                       p.value("z_g", 0.0), p.value("resultant_g", 0.0));
+    }
+  }
+  if (s.contains("restraint"))
+    for (const auto& [k, v] : s["restraint"]["peak_tension_N"].items())
+      r += fmt::format("  peak {} tension {:.0f} {}\n", k, english ? v.get<double>() / lbf : v.get<double>(), english ? "lbf" : "N");
+  if (s.contains("injury")) {
+    const auto& j = s["injury"];
+    auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? fmt::format("{:.1f}", j[k].get<double>()) : std::string("-"); };
+    r += fmt::format("  HIC {} (HIC15 {}, HIC36 {}), SI head {}, SI chest {}, DRI {}\n", num("hic"), num("hic15"), num("hic36"),
+                     num("si_head"), num("si_chest"), num("dri"));
+    if (j.contains("lumbar_compression_N") && j["lumbar_compression_N"].is_number()) {
+      const double l = j["lumbar_compression_N"].get<double>();
+      r += fmt::format("  lumbar compression {:.0f} {}\n", english ? l / lbf : l, english ? "lbf" : "N");
+    }
   }
   if (s.contains("warnings"))
     for (const auto& w : s["warnings"]) r += fmt::format("  warning: {}\n", w.get<std::string>());

@@ -181,7 +181,7 @@ Quantity parse_quantity(std::string_view text) {
   if (!std::isfinite(value)) fail(text, "the number is not finite");
   const std::string_view unit = trim(s.substr(static_cast<std::size_t>(p - s.data())));
   if (unit.empty()) return {value, dim::kNone};
-  if (!(std::isalpha(static_cast<unsigned char>(unit.front())) || unit.front() == '%'))
+  if (!(std::isalpha(static_cast<unsigned char>(unit.front())) || unit.front() == '%' || unit.front() == '1'))
     fail(text, "expected a number, optionally followed by a unit");
   const Quantity u = parse_unit_expr(text, unit);
   // Apply decimal sub-unit factors by division, as parse_unit_expr does (10 us -> exactly 1e-5 s).

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <string>
 
 namespace {
@@ -78,8 +79,9 @@ TEST(Cli, RunWritesTheFourFilesAndQuietPrintsOnlyTheSummary) {
   EXPECT_EQ(s["status"], "completed");
   EXPECT_EQ(s["case"]["name"], "cami-sled");
   const std::string text = s.dump();
-  for (const char* banned : {"wall", "host", "date", "/tmp"})
+  for (const char* banned : {"wall_s", "\"host", "\"date", "/tmp"})
     EXPECT_EQ(text.find(banned), std::string::npos) << "summary.json must not hold " << banned;
+  EXPECT_FALSE(std::regex_search(text, std::regex("[0-9]{4}-[0-9]{2}-[0-9]{2}"))) << "no calendar date";
   std::filesystem::remove_all(out);
 }
 

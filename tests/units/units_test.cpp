@@ -51,6 +51,7 @@ TEST(Units, CompoundUnits) {
   EXPECT_DOUBLE_EQ(parse_si("1 kg*m/s^2", dim::kForce), 1.0);
   EXPECT_DOUBLE_EQ(parse_si("1 s^-1", dim::kFrequency), 1.0);
   EXPECT_DOUBLE_EQ(parse_si("20 %", dim::kNone), 0.2);
+  EXPECT_DOUBLE_EQ(parse_si("0.02 1", dim::kNone), 0.02);  // `show` writes dimensionless columns so
 }
 
 TEST(Units, BareNumberIsSI) {

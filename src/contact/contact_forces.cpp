@@ -1,0 +1,174 @@
+#include "contact/contact_forces.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "contact/contact_events.hpp"
+
+namespace seatsim {
+
+void compute_surface_motions(const ContactModel& m, std::span<const RigidMotion> segments, std::span<RigidMotion> surfaces) {
+  assert(surfaces.size() >= m.surfaces.size());
+  for (std::size_t i = 0; i < m.surfaces.size(); ++i) {
+    const ContactSurface& s = m.surfaces[i];
+    const RigidMotion& seg = segments[static_cast<std::size_t>(s.segment)];
+    RigidMotion& out = surfaces[i];
+    out.position = seg.position + seg.rotation * s.offset;
+    out.rotation = seg.rotation * s.orientation;
+    out.velocity = point_velocity(seg, out.position);
+    out.angular_velocity = seg.angular_velocity;
+  }
+}
+
+namespace {
+
+// Broad phase: the clearance of every surface's bounding sphere from every plane,
+// n.(c - q) - R, over contiguous arrays (vectorisable); +inf for planes not yet deployed.
+void compute_clearances(const ContactModel& m, ContactState& s, double t, const ContactInputs& in) {
+  const std::size_t ns = m.surfaces.size();
+  for (std::size_t j = 0; j < ns; ++j) {
+    const Vec3& c = in.surfaces[j].position;
+    s.surface_x[j] = c.x();
+    s.surface_y[j] = c.y();
+    s.surface_z[j] = c.z();
+  }
+  for (std::size_t i = 0; i < m.planes.size(); ++i) {
+    const ContactPlane& plane = m.planes[i];
+    double* row = s.clearance.data() + i * ns;
+    if (t < plane.active_from) {
+      std::fill(row, row + ns, std::numeric_limits<double>::infinity());
+      continue;
+    }
+    // Only the normal and offset here: n = R n_l and n.q = n.o + n_l.q_l (rotation keeps dot
+    // products); the full world plane is built for the planes that have candidates.
+    const RigidMotion& f = in.frames[static_cast<std::size_t>(plane.frame)];
+    const Vec3 n = f.rotation * plane.plane.normal;
+    s.plane_normal[i] = n;
+    s.plane_ready[i] = 0;
+    const double nx = n.x(), ny = n.y(), nz = n.z(), h = n.dot(f.position) + s.plane_local_offset[i];
+    const double* x = s.surface_x.data();
+    const double* y = s.surface_y.data();
+    const double* z = s.surface_z.data();
+    const double* radius = s.surface_radius.data();
+    for (std::size_t j = 0; j < ns; ++j) row[j] = nx * x[j] + ny * y[j] + nz * z[j] - h - radius[j];
+  }
+}
+
+// Narrow phase for one pair whose bounding sphere crosses its plane: exact geometry, Fig. 4 /
+// Eq. (3) normal force and friction from the committed hysteresis state (not changed).
+// Returns whether the pair is in contact.
+bool compute_pair_result(const ContactModel& m, ContactState& s, std::size_t k, const ContactInputs& in) {
+  const ContactPair& p = m.pairs[k];
+  PairResult& r = s.results[k];
+  const ContactSurface& surface = m.surfaces[static_cast<std::size_t>(p.surface)];
+  const ContactPlane& plane = m.planes[static_cast<std::size_t>(p.plane)];
+  const Plane& w = s.world_planes[static_cast<std::size_t>(p.plane)];
+  const RigidMotion& body = in.surfaces[static_cast<std::size_t>(p.surface)];
+  // Exact depth and deepest point (same geometry as compute_plane_penetration, without the
+  // result struct); then bounds, and the velocities only for pairs really in contact.
+  Vec3 deepest;
+  const double depth = penetration_depth(surface.shape, body, w, &deepest);
+  if (depth <= 0.0) return false;
+  const Vec3 on_plane = deepest + depth * w.normal;
+  if (w.bounded) {
+    const Vec3 in_plane = on_plane - w.point;
+    if (std::abs(in_plane.dot(w.axis_u)) > w.half_u || std::abs(in_plane.dot(w.axis_v)) > w.half_v) return false;
+  }
+  const Vec3 relative_velocity =
+      point_velocity(body, deepest) - point_velocity(in.frames[static_cast<std::size_t>(plane.frame)], deepest);
+  const double rate = -w.normal.dot(relative_velocity);  // d(depth)/dt, as in compute_plane_penetration
+  r.in_contact = true;
+  r.penetration = depth;
+  r.rate = rate;
+  r.normal = w.normal;
+  r.contact_point = on_plane;
+  r.friction_force.setZero();
+  r.normal_force = 0.0;
+  switch (p.application) {
+    case ForceApplication::contact_point: r.application_point = deepest; break;
+    case ForceApplication::mass_center:
+      r.application_point = in.segments[static_cast<std::size_t>(surface.segment)].position;
+      break;
+    case ForceApplication::reference_point:
+      r.application_point = in.reference_points[static_cast<std::size_t>(p.reference_point)];
+      break;
+  }
+  if (p.record_only) return true;
+  r.normal_force = contact_force(p.curve, s.elements[k], depth, rate);  // Eq. (3)
+  const Vec3 slip = relative_velocity + rate * w.normal;  // tangential part: v - (v.n) n
+  r.friction_force = friction_force(p.friction, r.normal_force, slip);
+  return true;
+}
+
+// All pairs: broad phase, then the narrow phase for the candidates; keeps the list of touching
+// pairs so that only they are written.
+void compute_pair_results(const ContactModel& m, ContactState& s, double t, const ContactInputs& in) {
+  assert(in.surfaces.size() >= m.surfaces.size() && in.segments.size() >= static_cast<std::size_t>(m.segment_count));
+  for (std::size_t i = 0; i < s.touching_count; ++i) s.results[s.touching[i]].in_contact = false;
+  s.touching_count = 0;
+  compute_clearances(m, s, t, in);
+  const double* clearance = s.clearance.data();
+  const std::uint32_t* cell = s.pair_cell.data();
+  const std::size_t np = m.pairs.size();
+  // Branch-free compaction of the candidates (most pairs are far apart; a branch per pair would
+  // mispredict at every candidate), then the narrow phase on the short list, in place.
+  std::uint32_t* list = s.touching.data();
+  std::size_t candidates = 0;
+  for (std::size_t k = 0; k < np; ++k) {
+    list[candidates] = static_cast<std::uint32_t>(k);
+    candidates += clearance[cell[k]] < 0.0 ? 1 : 0;
+  }
+  for (std::size_t i = 0; i < candidates; ++i) {
+    const std::uint32_t k = list[i];
+    const std::size_t pl = static_cast<std::size_t>(m.pairs[k].plane);
+    if (!s.plane_ready[pl]) {
+      const RigidMotion& f = in.frames[static_cast<std::size_t>(m.planes[pl].frame)];
+      const Plane& local = m.planes[pl].plane;
+      Plane& w = s.world_planes[pl];
+      w.point = f.position + f.rotation * local.point;
+      w.normal = s.plane_normal[pl];
+      w.bounded = local.bounded;
+      w.half_u = local.half_u;
+      w.half_v = local.half_v;
+      if (local.bounded) {
+        w.axis_u = f.rotation * local.axis_u;
+        w.axis_v = f.rotation * local.axis_v;
+      }
+      s.plane_ready[pl] = 1;
+    }
+    if (compute_pair_result(m, s, k, in)) list[s.touching_count++] = k;
+  }
+}
+
+}  // namespace
+
+void evaluate_contacts(const ContactModel& m, ContactState& s, double t, const ContactInputs& in,
+                       std::span<SegmentWrench> wrenches) {
+  assert(wrenches.size() >= static_cast<std::size_t>(m.segment_count));
+  compute_pair_results(m, s, t, in);
+  for (int i = 0; i < m.segment_count; ++i) wrenches[static_cast<std::size_t>(i)] = SegmentWrench{};
+  for (std::size_t i = 0; i < s.touching_count; ++i) {
+    const std::size_t k = s.touching[i];
+    const PairResult& r = s.results[k];
+    if (m.pairs[k].record_only) continue;
+    const int seg = m.surfaces[static_cast<std::size_t>(m.pairs[k].surface)].segment;
+    SegmentWrench& w = wrenches[static_cast<std::size_t>(seg)];
+    const Vec3 f = r.normal_force * r.normal + r.friction_force;
+    w.force += f;
+    w.moment += (r.application_point - in.segments[static_cast<std::size_t>(seg)].position).cross(f);
+  }
+}
+
+void commit_contacts(const ContactModel& m, ContactState& s, double t, const ContactInputs& in) {
+  compute_pair_results(m, s, t, in);
+  for (std::size_t k = 0; k < m.pairs.size(); ++k) {
+    const PairResult& r = s.results[k];
+    // Out of contact the element is at zero deformation (and so restarts on its loading curve).
+    if (!m.pairs[k].record_only) commit_deflection(m.pairs[k].curve, s.elements[k], r.in_contact ? r.penetration : 0.0);
+  }
+  record_contact_events(m, s, t, in.frames[static_cast<std::size_t>(m.aircraft_frame)]);
+}
+
+}  // namespace seatsim

@@ -1,0 +1,32 @@
+#pragma once
+// Contact forces of all surface x plane pairs for given poses, and the per-segment wrenches they
+// produce (the contact part of the generalised forces {Q} of Eq. (2)). No allocation, no throw.
+#include <span>
+
+#include "contact/contact_model.hpp"
+#include "math/types.hpp"
+#include "math/wrench.hpp"
+
+namespace seatsim {
+
+struct ContactInputs {
+  std::span<const RigidMotion> segments;       // per segment: CoM position, rotation, velocities (world)
+  std::span<const RigidMotion> surfaces;       // per surface: centre pose and velocities (compute_surface_motions)
+  std::span<const RigidMotion> frames;         // plane-carrying frames (aircraft, seat, ...), world
+  std::span<const Vec3> reference_points = {}; // world points for ForceApplication::reference_point
+};
+
+// World pose and velocities of every surface from its segment's motion (rigid attachment).
+void compute_surface_motions(const ContactModel&, std::span<const RigidMotion> segments, std::span<RigidMotion> surfaces);
+
+// Evaluates every pair at time t (s) and adds nothing to the hysteresis: fills state.results and
+// overwrites wrenches[0 .. segment_count) with the summed contact wrenches. Safe to call for
+// trial states of the integrator.
+void evaluate_contacts(const ContactModel&, ContactState&, double time, const ContactInputs&,
+                       std::span<SegmentWrench> wrenches);
+
+// Accepts a step: evaluates at the accepted state (t, poses), advances each pair's
+// force-deflection state and records contact events (start, impact velocity and point, peaks, end).
+void commit_contacts(const ContactModel&, ContactState&, double time, const ContactInputs&);
+
+}  // namespace seatsim

@@ -1,0 +1,123 @@
+#include "contact/contact_model.hpp"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace seatsim {
+
+int add_surface(ContactModel& m, std::string name, const SurfaceShape& shape, int segment, const Vec3& offset,
+                const Mat3& orientation) {
+  ContactSurface s;
+  s.name = std::move(name);
+  s.shape = shape;
+  s.segment = segment;
+  s.offset = offset;
+  s.orientation = orientation;
+  s.bounding_radius = bounding_radius(shape);
+  m.surfaces.push_back(std::move(s));
+  return static_cast<int>(m.surfaces.size()) - 1;
+}
+
+int add_plane(ContactModel& m, std::string name, const Plane& plane, int frame, double active_from) {
+  m.planes.push_back({std::move(name), plane, frame, active_from});
+  return static_cast<int>(m.planes.size()) - 1;
+}
+
+int add_pair(ContactModel& m, const ContactPair& p) {
+  m.pairs.push_back(p);
+  return static_cast<int>(m.pairs.size()) - 1;
+}
+
+void add_record_only_pairs(ContactModel& m, int plane) {
+  for (int s = 0; s < static_cast<int>(m.surfaces.size()); ++s) {
+    ContactPair p;
+    p.surface = s;
+    p.plane = plane;
+    p.record_only = true;
+    add_pair(m, p);
+  }
+}
+
+namespace {
+void fail(const std::string& what, const std::string& found, const std::string& expected) {
+  throw std::invalid_argument("contact model: " + what + ": found " + found + ", expected " + expected);
+}
+bool is_unit(const Vec3& v) { return std::abs(v.norm() - 1.0) < 1e-9; }
+}  // namespace
+
+void check_contact_model(const ContactModel& m) {
+  if (m.segment_count <= 0) fail("segment_count", std::to_string(m.segment_count), "> 0");
+  for (const auto& s : m.surfaces) {
+    const std::string where = "surface '" + s.name + "'";
+    if (s.segment < 0 || s.segment >= m.segment_count)
+      fail(where + " segment", std::to_string(s.segment), "0.." + std::to_string(m.segment_count - 1));
+    if (!(s.shape.semi_axes.minCoeff() > 0.0)) fail(where + " dimensions", "a non-positive value", "all > 0 m");
+    if (!(s.orientation.transpose() * s.orientation).isIdentity(1e-9) || s.orientation.determinant() < 0.0)
+      fail(where + " orientation", "a matrix that is not a rotation", "orthonormal, det +1");
+  }
+  for (const auto& p : m.planes) {
+    const std::string where = "plane '" + p.name + "'";
+    if (!is_unit(p.plane.normal)) fail(where + " normal", "length " + std::to_string(p.plane.normal.norm()), "unit length");
+    if (p.frame < 0) fail(where + " frame", std::to_string(p.frame), ">= 0");
+    if (p.plane.bounded) {
+      if (!is_unit(p.plane.axis_u) || !is_unit(p.plane.axis_v) || std::abs(p.plane.axis_u.dot(p.plane.normal)) > 1e-9 ||
+          std::abs(p.plane.axis_v.dot(p.plane.normal)) > 1e-9)
+        fail(where + " bounds axes", "axes not unit or not in the plane", "two unit vectors normal to the plane normal");
+      if (!(p.plane.half_u > 0.0 && p.plane.half_v > 0.0)) fail(where + " half extents", "a non-positive value", "> 0 m");
+    }
+  }
+  for (std::size_t i = 0; i < m.pairs.size(); ++i) {
+    const auto& p = m.pairs[i];
+    const std::string where = "pair " + std::to_string(i);
+    if (p.surface < 0 || p.surface >= static_cast<int>(m.surfaces.size())) fail(where + " surface", std::to_string(p.surface), "a surface index");
+    if (p.plane < 0 || p.plane >= static_cast<int>(m.planes.size())) fail(where + " plane", std::to_string(p.plane), "a plane index");
+    if (p.record_only) continue;
+    check_force_deflection_curve(p.curve, "contact model: " + where + " (" + m.surfaces[p.surface].name + " on " +
+                                              m.planes[p.plane].name + ") curve");
+    if (!(p.friction.coefficient >= 0.0)) fail(where + " friction coefficient", std::to_string(p.friction.coefficient), ">= 0");
+    if (!(p.friction.stick_velocity > 0.0)) fail(where + " stick velocity", std::to_string(p.friction.stick_velocity), "> 0 m/s");
+    if (p.application == ForceApplication::reference_point && p.reference_point < 0)
+      fail(where + " reference point", std::to_string(p.reference_point), "an index >= 0 for application reference_point");
+  }
+}
+
+std::span<const std::string_view> contact_assumptions() {
+  static constexpr std::array<std::string_view, 4> kList = {
+      kStickVelocityAssumption,
+      "contact unloading: F = Fu (d/du)^4 (data.md §5.2 [D]) clamped to the loading curve where the quartic would lie "
+      "above it (no energy generated)",
+      "contact reloading: after nested unload/reload cycles the reload line aims at the point where the loading "
+      "curve was last left (the paper describes a single cycle)",
+      "contact geometry: each surface is rigid and its penetration is the depth of its deepest point below the "
+      "undeformed plane (paper, External Forces)",
+  };
+  return kList;
+}
+
+ContactState make_contact_state(const ContactModel& m) {
+  ContactState s;
+  s.elements.assign(m.pairs.size(), ForceDeflectionState{});
+  s.results.assign(m.pairs.size(), PairResult{});
+  s.world_planes.assign(m.planes.size(), Plane{});
+  s.plane_normal.assign(m.planes.size(), Vec3::UnitZ());
+  s.plane_local_offset.resize(m.planes.size());
+  for (std::size_t i = 0; i < m.planes.size(); ++i) s.plane_local_offset[i] = m.planes[i].plane.normal.dot(m.planes[i].plane.point);
+  s.plane_ready.assign(m.planes.size(), 0);
+  s.surface_x.assign(m.surfaces.size(), 0.0);
+  s.surface_y.assign(m.surfaces.size(), 0.0);
+  s.surface_z.assign(m.surfaces.size(), 0.0);
+  s.surface_radius.resize(m.surfaces.size());
+  for (std::size_t j = 0; j < m.surfaces.size(); ++j) s.surface_radius[j] = m.surfaces[j].bounding_radius;
+  s.clearance.assign(m.planes.size() * m.surfaces.size(), 0.0);
+  s.pair_cell.resize(m.pairs.size());
+  for (std::size_t k = 0; k < m.pairs.size(); ++k)
+    s.pair_cell[k] = static_cast<std::uint32_t>(m.pairs[k].plane) * static_cast<std::uint32_t>(m.surfaces.size()) +
+                     static_cast<std::uint32_t>(m.pairs[k].surface);
+  s.touching.assign(m.pairs.size(), 0);
+  s.open_event.assign(m.pairs.size(), -1);
+  s.events.reserve(m.event_capacity);
+  return s;
+}
+
+}  // namespace seatsim

@@ -1,0 +1,132 @@
+#pragma once
+// Contact model (what does not change during a run) and contact state (what does): rigid body
+// surfaces fixed to occupant segments, planes fixed to moving frames (aircraft floor and cabin,
+// seat pan and back cushions, inflatable restraint), and the surface x plane pairs that may touch,
+// each with its own Fig. 4 force-deflection element, Eq. (3) rate coefficient and friction.
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "contact/force_deflection.hpp"
+#include "contact/friction.hpp"
+#include "contact/surface_plane.hpp"
+#include "math/types.hpp"
+
+namespace seatsim {
+
+// Where a pair's normal and friction forces act on the segment.
+enum class ForceApplication : std::uint8_t {
+  contact_point,    // the deepest point of the surface: the force has a moment about the CoM
+  mass_center,      // the paper's placement: the segment mass centre (no moment)
+  reference_point,  // a point the caller passes each evaluation (the paper's pan cushion on the
+                    // pelvis: the midpoint between the hip joints)
+};
+
+// A rigid contact surface fixed to an occupant segment (one of the paper's 23, Fig. 6).
+struct ContactSurface {
+  std::string name;
+  SurfaceShape shape;
+  int segment = 0;                       // index of the carrying segment
+  Vec3 offset = Vec3::Zero();            // surface centre from the segment CoM, segment axes, m
+  Mat3 orientation = Mat3::Identity();   // surface axes in segment axes (columns)
+  double bounding_radius = 0.0;          // m, derived by add_surface (cheap rejection)
+};
+
+// A plane fixed to a moving frame (index into the frames passed at evaluation).
+struct ContactPlane {
+  std::string name;
+  Plane plane;                           // in the carrying frame's axes
+  int frame = 0;                         // 0 = aircraft by convention
+  // s: no contact before this time (inflatable restraint trigger); -inf = always present.
+  double active_from = -std::numeric_limits<double>::infinity();
+};
+
+struct ContactPair {
+  int surface = 0;
+  int plane = 0;
+  ForceDeflectionCurve curve{};          // padding / cushion characteristic (Fig. 4, Eq. (3))
+  FrictionModel friction;
+  ForceApplication application = ForceApplication::contact_point;
+  int reference_point = -1;              // index into ContactInputs::reference_points
+  bool record_only = false;              // contact recorded, no force (the paper's cabin planes)
+};
+
+struct ContactModel {
+  std::vector<ContactSurface> surfaces;
+  std::vector<ContactPlane> planes;
+  std::vector<ContactPair> pairs;
+  int segment_count = 0;                 // wrenches are returned for segments [0, segment_count)
+  int aircraft_frame = 0;                // frame whose axes event impact points are given in
+  std::size_t event_capacity = 1024;     // events kept; later ones are counted, not stored
+};
+
+// Builders (case compilation only; they allocate). Each returns the new index.
+int add_surface(ContactModel&, std::string name, const SurfaceShape&, int segment, const Vec3& offset = Vec3::Zero(),
+                const Mat3& orientation = Mat3::Identity());
+int add_plane(ContactModel&, std::string name, const Plane&, int frame = 0,
+              double active_from = -std::numeric_limits<double>::infinity());
+int add_pair(ContactModel&, const ContactPair&);
+// A cabin plane that only records contact (no force), paired with every surface: the paper's
+// treatment of its 10 cabin planes.
+void add_record_only_pairs(ContactModel&, int plane);
+
+// Throws std::invalid_argument naming the item unless indices, shapes, normals, bounds and
+// curves are valid (non-record pairs need a valid curve). For case checking only.
+void check_contact_model(const ContactModel&);
+
+// Modelling choices made in this module that a run should list in its `assumptions`.
+std::span<const std::string_view> contact_assumptions();
+
+// -------------------------------------------------------------------------------------------
+// State.
+// Filled by evaluate_contacts. in_contact is exact for every pair; the other members are those of
+// the last evaluation in which the pair was in contact (stale otherwise).
+struct PairResult {
+  bool in_contact = false;               // penetrating, inside bounds, active
+  double penetration = 0.0;              // m
+  double rate = 0.0;                     // m/s, d(penetration)/dt
+  double normal_force = 0.0;             // N, >= 0 (0 for record_only)
+  Vec3 normal = Vec3::Zero();            // unit, world: direction of the normal force on the body
+  Vec3 friction_force = Vec3::Zero();    // N, world, on the body
+  Vec3 application_point = Vec3::Zero(); // world, m: where the forces act
+  Vec3 contact_point = Vec3::Zero();     // world, m: deepest point projected on the plane
+};
+
+struct ContactEvent {                    // one contact from first touch to separation
+  int surface = 0;
+  int plane = 0;
+  double start_time = 0.0;               // s, first accepted step in contact
+  double end_time = std::numeric_limits<double>::quiet_NaN();  // s, first step out (NaN: open)
+  double impact_velocity = 0.0;          // m/s, normal approach speed at first contact
+  Vec3 impact_point = Vec3::Zero();      // m, contact point on the plane at first contact, aircraft axes
+  double peak_force = 0.0;               // N, largest normal force (0 for record_only)
+  double peak_penetration = 0.0;         // m
+};
+
+struct ContactState {
+  // commit_contacts: the hysteresis of each pair's element (model.pairs order).
+  std::vector<ForceDeflectionState> elements;
+  // evaluate_contacts: per-pair results of the last evaluation.
+  std::vector<PairResult> results;
+  // evaluate_contacts scratch (sized by make_contact_state; never resized in a step):
+  std::vector<Plane> world_planes;             // (planes) the planes in world axes (those with candidates)
+  std::vector<Vec3> plane_normal;              // (planes) unit normals, world
+  std::vector<double> plane_local_offset;      // (planes) n.q in the carrying frame's axes, m: from the model
+  std::vector<std::uint8_t> plane_ready;       // (planes) world_planes[i] is current
+  std::vector<double> surface_x, surface_y, surface_z;  // (surfaces) centres, world, m
+  std::vector<double> surface_radius;          // (surfaces) bounding radii, m: copied from the model
+  std::vector<double> clearance;               // (planes x surfaces) n.(c - q) - bounding radius, m; +inf if inactive
+  std::vector<std::uint32_t> pair_cell;        // (pairs) plane * surfaces + surface: derived from the model
+  std::vector<std::uint32_t> touching;         // indices of the pairs in contact at the last evaluation
+  std::size_t touching_count = 0;
+  // commit_contacts: events, and the open event of each pair (-1: none).
+  std::vector<ContactEvent> events;      // capacity model.event_capacity, never grows in a step
+  std::vector<int> open_event;
+  std::size_t dropped_events = 0;        // events not stored because the capacity was full
+};
+ContactState make_contact_state(const ContactModel&);
+
+}  // namespace seatsim

@@ -1,0 +1,138 @@
+#include "contact/force_deflection.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace seatsim {
+
+// Fig. 4 loading curve: (0,0)-1-2-3 piecewise linear; the 2-3 slope continues beyond point 3.
+double loading_force(const ForceDeflectionCurve& c, double d) {
+  const auto& x = c.deflection;
+  const auto& f = c.force;
+  if (d <= 0.0) return 0.0;
+  if (d <= x[0]) return f[0] * d / x[0];
+  if (d <= x[1]) return f[0] + (f[1] - f[0]) * (d - x[0]) / (x[1] - x[0]);
+  return f[1] + (f[2] - f[1]) * (d - x[1]) / (x[2] - x[1]);
+}
+
+namespace {
+
+// Fourth-order unloading curve of Fig. 4 through (du, Fu) and the origin: F = Fu (d/du)^4
+// (data.md §5.2, the simplest such curve). Clamped to the loading curve: where the loading curve
+// is stiffer than 4 Fu/du (just past point 2 of a convex curve) the bare quartic would rise
+// above it and the loop would return more work than it absorbed.
+double unloading_force(const ForceDeflectionCurve& c, double du, double fu, double d) {
+  if (d <= 0.0 || du <= 0.0) return 0.0;
+  const double r = d / du;
+  const double r2 = r * r;
+  return std::min(fu * r2 * r2, loading_force(c, d));
+}
+
+// Reloading line from (dr, Fr) towards the point where the loading curve was left, (dc, L(dc)),
+// followed until it meets the loading curve: below dc the lower of line and curve, from dc on the
+// curve itself.
+double reloading_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d) {
+  const double dc = s.curve_deflection;
+  if (d >= dc || dc <= s.reload_deflection) return loading_force(c, d);
+  const double fc = loading_force(c, dc);
+  const double line = s.reload_force + (fc - s.reload_force) * (d - s.reload_deflection) / (dc - s.reload_deflection);
+  return std::min(std::max(line, 0.0), loading_force(c, d));
+}
+
+// Deformation up to point 2 is elastic (the paper: unloading before point 2 runs down the
+// loading curve); beyond it an unloading starts the fourth-order curve.
+bool is_plastic(const ForceDeflectionCurve& c, double d) { return d > c.deflection[1]; }
+
+}  // namespace
+
+double static_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d) {
+  if (d <= 0.0) return 0.0;
+  const bool decreasing = d < s.deflection;
+  switch (s.branch) {
+    case FdBranch::loading:
+      if (decreasing && is_plastic(c, s.deflection))
+        return unloading_force(c, s.deflection, loading_force(c, s.deflection), d);
+      return loading_force(c, d);
+    case FdBranch::unloading:
+      if (decreasing || d == s.deflection) return unloading_force(c, s.unload_deflection, s.unload_force, d);
+      {
+        // A reload would start here, at the committed point on the unloading curve.
+        ForceDeflectionState r = s;
+        r.reload_deflection = s.deflection;
+        r.reload_force = unloading_force(c, s.unload_deflection, s.unload_force, s.deflection);
+        return reloading_force(c, r, d);
+      }
+    case FdBranch::reloading:
+      if (decreasing) {
+        const double fu = reloading_force(c, s, s.deflection);
+        return unloading_force(c, s.deflection, fu, d);
+      }
+      return reloading_force(c, s, d);
+  }
+  return 0.0;
+}
+
+// Eq. (3): F = Fs (1 + C ddelta/dt); a cushion cannot pull, so a fast unloading gives zero.
+double contact_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d, double rate) {
+  const double fs = static_force(c, s, d);
+  return std::max(0.0, fs * (1.0 + c.rate_coefficient * rate));
+}
+
+void commit_deflection(const ForceDeflectionCurve& c, ForceDeflectionState& s, double d) {
+  // Back at zero deformation the element starts again on its original loading curve.
+  if (d <= 0.0) {
+    s.branch = FdBranch::loading;
+    s.deflection = 0.0;
+    s.curve_deflection = 0.0;
+    return;
+  }
+  const double d0 = s.deflection;
+  switch (s.branch) {
+    case FdBranch::loading:
+      if (d < d0 && is_plastic(c, d0)) {
+        s.branch = FdBranch::unloading;
+        s.unload_deflection = d0;
+        s.unload_force = loading_force(c, d0);
+        s.curve_deflection = d0;
+      }
+      break;
+    case FdBranch::unloading:
+      if (d > d0) {
+        s.reload_deflection = d0;
+        s.reload_force = unloading_force(c, s.unload_deflection, s.unload_force, d0);
+        s.branch = FdBranch::reloading;
+      }
+      break;
+    case FdBranch::reloading:
+      if (d < d0) {
+        const double fu = reloading_force(c, s, d0);
+        s.branch = FdBranch::unloading;
+        s.unload_deflection = d0;
+        s.unload_force = fu;
+      }
+      break;
+  }
+  // The reloading line has met the loading curve: back on it.
+  if (s.branch == FdBranch::reloading && (d >= s.curve_deflection || reloading_force(c, s, d) >= loading_force(c, d)))
+    s.branch = FdBranch::loading;
+  s.deflection = d;
+  if (s.branch == FdBranch::loading) s.curve_deflection = d;
+  s.max_deflection = std::max(s.max_deflection, d);
+}
+
+void check_force_deflection_curve(const ForceDeflectionCurve& c, std::string_view what) {
+  const std::string name(what);
+  const auto& x = c.deflection;
+  const auto& f = c.force;
+  if (!(x[0] > 0.0 && x[1] > x[0] && x[2] > x[1]))
+    throw std::invalid_argument(name + ": deflections must be > 0 and strictly increasing (points 1, 2, 3), found " +
+                                std::to_string(x[0]) + ", " + std::to_string(x[1]) + ", " + std::to_string(x[2]) + " m");
+  if (!(f[0] >= 0.0 && f[1] >= f[0] && f[2] >= f[1]))
+    throw std::invalid_argument(name + ": forces must be >= 0 and non-decreasing (points 1, 2, 3), found " +
+                                std::to_string(f[0]) + ", " + std::to_string(f[1]) + ", " + std::to_string(f[2]) + " N");
+  if (!(c.rate_coefficient >= 0.0))
+    throw std::invalid_argument(name + ": rate coefficient must be >= 0 s/m, found " + std::to_string(c.rate_coefficient));
+}
+
+}  // namespace seatsim

@@ -1,0 +1,22 @@
+#pragma once
+// Recursive Newton-Euler algorithm (Featherstone 2008, Table 5.1) for the occupant, with gravity
+// and the external wrenches of data; and the joint reactions that follow from it.
+#include "dynamics/occupant_data.hpp"
+#include "dynamics/occupant_model.hpp"
+
+namespace seatsim {
+
+// Generalised force tau = A(q) vdot + C(q, v, gravity, external) needed to produce `vdot`
+// (joint resistance not included). gravity: world axes, m/s^2. Leaves the body accelerations in
+// data.scratch_acc and the forces across each joint (parent on child, CoM, body axes) in
+// data.scratch_force.
+void compute_inverse_dynamics(const OccupantModel& model, OccupantData& data, const VecV& vdot,
+                              const Vec3& gravity, VecV& tau);
+
+// Segment accelerations and joint reactions for the current data.vdot (call after
+// compute_forward_dynamics, at output time): fills body_acceleration, acceleration_body,
+// acceleration, angular_acceleration and reaction.
+void compute_accelerations_and_reactions(const OccupantModel& model, OccupantData& data,
+                                         const Vec3& gravity);
+
+}  // namespace seatsim

@@ -1,0 +1,134 @@
+#include "dynamics/kinematics.hpp"
+
+#include "dynamics/spatial.hpp"
+#include "math/rotation.hpp"
+
+namespace seatsim {
+namespace {
+
+Quat quat_at(const VecQ& q, int i) { return Quat(q[i], q[i + 1], q[i + 2], q[i + 3]); }
+
+Mat3 skew(const Vec3& a) {
+  Mat3 s;
+  s << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return s;
+}
+
+}  // namespace
+
+void compute_kinematics(const OccupantModel& model, OccupantData& d) {
+  for (int i = 0; i < kNumSegments; ++i) {
+    const SegmentLayout& L = kSegmentLayout[i];
+    Mat6& s = d.motion_subspace[i];
+    s.setZero();
+    if (L.type == JointType::kFree) {
+      // Pelvis: world-axes translation rate, body-axes angular velocity.
+      const Mat3 r = quat_at(d.q, 3).normalized().toRotationMatrix();
+      d.joint_rotation[0] = r;
+      d.joint_offset[0] = d.q.head<3>();
+      d.rotation[0] = r;
+      d.position[0] = d.q.head<3>();
+      const Vec3 w = d.v.segment<3>(3);
+      const Vec3 u = r.transpose() * d.v.head<3>();
+      d.body_velocity[0] << w, u;
+      s.block<3, 3>(3, 0) = r.transpose();
+      s.block<3, 3>(0, 3).setIdentity();
+      // d/dt(R^T v_world) = R^T a_world - w x (R^T v_world).
+      d.velocity_bias[0] << Vec3::Zero(), -w.cross(u);
+    } else {
+      const int p = L.parent;
+      const JointGeometry& g = model.joints[i - 1];
+      Mat3 e;
+      Vec6 vj;
+      if (L.type == JointType::kBall) {
+        e = quat_at(d.q, L.q_index).normalized().toRotationMatrix();
+        const Vec3 w = d.v.segment<3>(L.v_index);
+        s.block<3, 3>(0, 0).setIdentity();
+        s.block<3, 3>(3, 0) = skew(g.in_child);  // rotation about the joint centre b: v = b x w
+        vj << w, g.in_child.cross(w);
+      } else {
+        e = rotation_y(d.q[L.q_index]);
+        const Vec3 ey = Vec3::UnitY();
+        s.col(0) << ey, g.in_child.cross(ey);
+        vj = s.col(0) * d.v[L.v_index];
+      }
+      const Vec3 r = g.in_parent - e * g.in_child;
+      d.joint_rotation[i] = e;
+      d.joint_offset[i] = r;
+      d.rotation[i] = d.rotation[p] * e;
+      d.position[i] = d.position[p] + d.rotation[p] * r;
+      d.body_velocity[i] = spatial::motion_to_child(e, r, d.body_velocity[p]) + vj;
+      // S is constant in body axes, so the velocity-product term is v_i x (S qdot).
+      d.velocity_bias[i] = spatial::cross_motion(d.body_velocity[i], vj);
+    }
+    d.angular_velocity[i] = d.rotation[i] * d.body_velocity[i].head<3>();
+    d.velocity[i] = d.rotation[i] * d.body_velocity[i].tail<3>();
+  }
+}
+
+void compute_position_derivative(const OccupantModel&, const VecQ& q, const VecV& v,
+                                 VecQ& qdot) {
+  qdot.head<3>() = v.head<3>();
+  for (int i = 0; i < kNumSegments; ++i) {
+    const SegmentLayout& L = kSegmentLayout[i];
+    if (L.type == JointType::kHinge) {
+      qdot[L.q_index] = v[L.v_index];
+      continue;
+    }
+    const int qi = L.type == JointType::kFree ? 3 : L.q_index;
+    const int vi = L.type == JointType::kFree ? 3 : L.v_index;
+    const Quat a = quat_at(q, qi);
+    const Quat w(0.0, v[vi], v[vi + 1], v[vi + 2]);
+    const Quat r = a * w;  // q' = 1/2 q (x) (0, w), w in the rotated (child) axes
+    qdot[qi] = 0.5 * r.w();
+    qdot[qi + 1] = 0.5 * r.x();
+    qdot[qi + 2] = 0.5 * r.y();
+    qdot[qi + 3] = 0.5 * r.z();
+  }
+}
+
+void normalize_positions(const OccupantModel&, VecQ& q) {
+  for (int i = 0; i < kNumSegments; ++i) {
+    const SegmentLayout& L = kSegmentLayout[i];
+    if (L.type == JointType::kHinge) continue;
+    const int qi = L.type == JointType::kFree ? 3 : L.q_index;
+    q.segment<4>(qi).normalize();
+  }
+}
+
+void integrate_positions(const OccupantModel&, VecQ& q, const VecV& v, double dt) {
+  q.head<3>() += dt * v.head<3>();
+  for (int i = 0; i < kNumSegments; ++i) {
+    const SegmentLayout& L = kSegmentLayout[i];
+    if (L.type == JointType::kHinge) {
+      q[L.q_index] += dt * v[L.v_index];
+      continue;
+    }
+    const int qi = L.type == JointType::kFree ? 3 : L.q_index;
+    const int vi = L.type == JointType::kFree ? 3 : L.v_index;
+    const Quat r = (quat_at(q, qi) * quat_from_rotation_vector(dt * v.segment<3>(vi))).normalized();
+    q[qi] = r.w();
+    q[qi + 1] = r.x();
+    q[qi + 2] = r.y();
+    q[qi + 3] = r.z();
+  }
+}
+
+void clear_external_wrenches(OccupantData& d) {
+  for (int i = 0; i < kNumSegments; ++i) {
+    d.external_force[i].setZero();
+    d.external_moment[i].setZero();
+  }
+}
+
+void add_force_at_point(OccupantData& d, int segment, const Vec3& point, const Vec3& force) {
+  d.external_force[segment] += force;
+  d.external_moment[segment] += (point - d.position[segment]).cross(force);
+}
+
+void add_wrench(OccupantData& d, int segment, const Vec3& force, const Vec3& moment) {
+  d.external_force[segment] += force;
+  d.external_moment[segment] += moment;
+}
+
+}  // namespace seatsim

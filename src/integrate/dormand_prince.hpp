@@ -1,0 +1,130 @@
+#pragma once
+// Dormand-Prince embedded Runge-Kutta 5(4) (Dormand & Prince, J. Comp. Appl. Math. 6, 1980),
+// with FSAL (the 7th stage is f at the new point, the next step's 1st), Hairer's PI step
+// control and Hairer's 4th-order continuous extension, as in the code DOPRI5 of Hairer,
+// Norsett & Wanner, Solving ODEs I, 2nd ed., Sec. II.5 (Table 5.2) and II.6 (dense output).
+// The tableau's order conditions are checked in tests/integrate/dormand_prince_test.cpp.
+#include <algorithm>
+#include <cmath>
+
+#include "integrate/counted_derivative.hpp"
+#include "integrate/error_norm.hpp"
+#include "integrate/integrator_settings.hpp"
+
+namespace seatsim {
+
+// Butcher tableau, Hairer I Table 5.2. b (5th order, propagated) is row 7 of a; bhat is the
+// embedded 4th-order solution; e = b - bhat gives the error estimate.
+struct DormandPrinceTableau {
+  static constexpr double c[7] = {0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0};
+  static constexpr double a[7][6] = {
+      {0, 0, 0, 0, 0, 0},
+      {1.0 / 5.0, 0, 0, 0, 0, 0},
+      {3.0 / 40.0, 9.0 / 40.0, 0, 0, 0, 0},
+      {44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0, 0, 0},
+      {19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0, 0},
+      {9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0},
+      {35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0}};
+  static constexpr double b[7] = {35.0 / 384.0,     0.0, 500.0 / 1113.0, 125.0 / 192.0,
+                                  -2187.0 / 6784.0, 11.0 / 84.0, 0.0};
+  static constexpr double bhat[7] = {5179.0 / 57600.0,    0.0,           7571.0 / 16695.0,
+                                     393.0 / 640.0,       -92097.0 / 339200.0,
+                                     187.0 / 2100.0,      1.0 / 40.0};
+  // Dense output (Hairer's contd5, from dopri5.f): with theta in [0, 1], r = 1 - theta,
+  //   y(t0 + theta h) = y0 + theta (dy + r (bspl + theta (dy - h k7 - bspl + r h sum d_i k_i)))
+  // where dy = y1 - y0 and bspl = h k1 - dy. Its error is O(h^5) locally (4th order).
+  static constexpr double d[7] = {-12715105075.0 / 11282082432.0, 0.0,
+                                  87487479700.0 / 32700410799.0,  -10690763975.0 / 1880347072.0,
+                                  701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0,
+                                  69997945.0 / 29380423.0};
+};
+
+template <OdeSystem System>
+class DormandPrinceStepper {
+ public:
+  using State = StateOf<System>;
+  using T = DormandPrinceTableau;
+
+  DormandPrinceStepper(const IntegratorSettings& s, Eigen::Index n)
+      : fixed_(s.fixed_step), norm_(s, n), k2_(State::Zero(n)), k3_(State::Zero(n)),
+        k4_(State::Zero(n)), k5_(State::Zero(n)), k6_(State::Zero(n)), stage_(State::Zero(n)),
+        y_new_(State::Zero(n)), f_new_(State::Zero(n)), error_(State::Zero(n)),
+        r0_(State::Zero(n)), r1_(State::Zero(n)), r2_(State::Zero(n)), r3_(State::Zero(n)),
+        r4_(State::Zero(n)) {}
+
+  // Six derivative calls; k1 = f is the previous step's k7 (FSAL). f_new() = k7 always.
+  StepTrial attempt(CountedDerivative<System>& rhs, double t, const State& y, const State& k1,
+                    double h) {
+    stage_ = y + (h * T::a[1][0]) * k1;
+    rhs(t + T::c[1] * h, stage_, k2_);
+    stage_ = y + h * (T::a[2][0] * k1 + T::a[2][1] * k2_);
+    rhs(t + T::c[2] * h, stage_, k3_);
+    stage_ = y + h * (T::a[3][0] * k1 + T::a[3][1] * k2_ + T::a[3][2] * k3_);
+    rhs(t + T::c[3] * h, stage_, k4_);
+    stage_ = y + h * (T::a[4][0] * k1 + T::a[4][1] * k2_ + T::a[4][2] * k3_ + T::a[4][3] * k4_);
+    rhs(t + T::c[4] * h, stage_, k5_);
+    stage_ = y + h * (T::a[5][0] * k1 + T::a[5][1] * k2_ + T::a[5][2] * k3_ + T::a[5][3] * k4_ +
+                      T::a[5][4] * k5_);
+    rhs(t + h, stage_, k6_);
+    y_new_ = y + h * (T::b[0] * k1 + T::b[2] * k3_ + T::b[3] * k4_ + T::b[4] * k5_ + T::b[5] * k6_);
+    rhs(t + h, y_new_, f_new_);
+    // e = b - bhat (b[1] = bhat[1] = 0; b[6] = 0).
+    error_ = h * ((T::b[0] - T::bhat[0]) * k1 + (T::b[2] - T::bhat[2]) * k3_ +
+                  (T::b[3] - T::bhat[3]) * k4_ + (T::b[4] - T::bhat[4]) * k5_ +
+                  (T::b[5] - T::bhat[5]) * k6_ - T::bhat[6] * f_new_);
+    const double error = norm_(error_, y, y_new_);  // NaN if any stage was not finite
+    StepTrial trial;
+    trial.error = fixed_ ? 0.0 : error;
+    trial.finite = std::isfinite(error) && y_new_.allFinite() && f_new_.allFinite();
+    return trial;
+  }
+
+  const State& y_new() const { return y_new_; }
+  const State& f_new() const { return f_new_; }
+
+  // Coefficients of the continuous extension (Hairer's rcont1..5).
+  void prepare_dense(double t, double h, const State& y, const State& k1) {
+    t0_ = t;
+    h_ = h;
+    r0_ = y;
+    r1_ = y_new_ - y;
+    r2_ = h * k1 - r1_;
+    r3_ = r1_ - h * f_new_ - r2_;
+    r4_ = h * (T::d[0] * k1 + T::d[2] * k3_ + T::d[3] * k4_ + T::d[4] * k5_ + T::d[5] * k6_ +
+               T::d[6] * f_new_);
+  }
+
+  void interpolate(double t, State& out) const {
+    const double s = (t - t0_) / h_;
+    const double r = 1.0 - s;
+    out = r0_ + s * (r1_ + r * (r2_ + s * (r3_ + r * r4_)));
+  }
+
+  // One-step method: no history to start or to update.
+  void restart(double /*t*/, const State& /*f*/) {}
+  void push(double /*t*/, const State& /*f*/, bool /*discontinuous*/) {}
+
+  // Hairer's PI controller (dopri5.f): fac = err^(0.2 - 0.75 beta) / err_old^beta / safety,
+  // beta = 0.04, safety 0.9, h_new / h in [0.2, 10]; after a rejection no increase.
+  double propose(double h, double error, bool accepted) {
+    if (fixed_) return h;
+    constexpr double kBeta = 0.04, kSafety = 0.9, kFacMin = 0.2, kFacMax = 10.0;
+    const double e = std::max(error, 1.0e-10);
+    const double fac11 = std::pow(e, 0.2 - 0.75 * kBeta);
+    if (!accepted) return h / std::min(1.0 / kFacMin, fac11 / kSafety);
+    double fac = fac11 / std::pow(error_old_, kBeta) / kSafety;
+    fac = std::clamp(fac, 1.0 / kFacMax, 1.0 / kFacMin);
+    error_old_ = std::max(error, 1.0e-4);
+    return h / fac;
+  }
+
+ private:
+  bool fixed_;
+  ErrorNorm<State> norm_;
+  State k2_, k3_, k4_, k5_, k6_, stage_, y_new_, f_new_, error_;
+  double t0_ = 0.0, h_ = 1.0;
+  State r0_, r1_, r2_, r3_, r4_;
+  double error_old_ = 1.0e-4;  // Hairer's facold initial value
+};
+
+}  // namespace seatsim

@@ -1,0 +1,46 @@
+#pragma once
+// What the integrators need from the equations they advance: a first-order system y' = f(t, y)
+// of fixed (or, with Eigen::Dynamic, run-time) size. The occupant's 36 position coordinates
+// (with unit quaternions) and 29 velocities form one such state.
+#include <concepts>
+
+#include <Eigen/Core>
+
+namespace seatsim {
+
+template <class S>
+using StateOf = Eigen::Matrix<double, S::kSize, 1>;
+
+// Contract:
+//  - derivative(t, y, dydt): fills dydt = f(t, y) (t in s). Must not allocate; may be costly
+//    (the integrators count calls). History-dependent parts (contact and belt hysteresis) are
+//    frozen within a step and change only in accept().
+//  - project(y): called once after each accepted step, before accept(); puts y back on its
+//    constraint manifold (renormalises quaternions).
+//  - accept(t, y): called once after each accepted step with the projected state; commits the
+//    hysteresis states. It may return void, or bool: true says the derivative at (t, y) changed
+//    discontinuously (a contact closed, a hinge formed), so the integrator re-evaluates f there
+//    (and the Adams method restarts, since its history no longer describes one smooth f).
+//  - With kSize == Eigen::Dynamic the system also gives size(); buffers are sized once.
+template <class S>
+concept OdeSystem =
+    requires(S& s, double t, const StateOf<S>& y, StateOf<S>& x) {
+      { S::kSize } -> std::convertible_to<int>;
+      s.derivative(t, y, x);
+      s.project(x);
+      s.accept(t, y);
+    } &&
+    (S::kSize != Eigen::Dynamic || requires(const S& s) {
+      { s.size() } -> std::convertible_to<Eigen::Index>;
+    });
+
+template <OdeSystem S>
+Eigen::Index state_size(const S& s) {
+  if constexpr (S::kSize == Eigen::Dynamic) {
+    return static_cast<Eigen::Index>(s.size());
+  } else {
+    return S::kSize;
+  }
+}
+
+}  // namespace seatsim

@@ -1,0 +1,41 @@
+#pragma once
+// Assembles report.html: one self-contained page holding the run's data and the bundled front
+// end (web/src), so it opens offline in any browser. Layout of the page:
+//   <style> the bundle CSS </style>
+//   <script type="application/json" id="seatsim-summary"> summary.json </script>
+//   <script type="application/json" id="seatsim-model">   model.json   </script>
+//   <script type="application/json" id="seatsim-channels"> channels, packed per column </script>
+//   <script> the bundle JS </script>
+// Channels are packed as {"rows": N, "columns": [{"name", "f32": base64 of N little-endian
+// IEEE-754 float32} | {"name", "const": v}]}: 5.33 characters per value (7 significant digits,
+// float32 precision) where CSV text of the same precision takes about 14, and a column that
+// never changes takes one number.
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "report/channels_csv.hpp"
+
+namespace seatsim {
+
+struct ReportInputs {
+  ChannelColumns channels;   // channels.csv
+  nlohmann::ordered_json summary;  // summary.json, key order kept (checked by check_summary)
+  nlohmann::ordered_json model;    // model.json, key order kept (checked by check_model)
+};
+
+// Standard base64 (RFC 4648 §4, with '=' padding) of a byte string.
+std::string encode_base64(std::string_view bytes);
+
+// The channel pack described above, as JSON text.
+std::string pack_channels_json(const ChannelColumns& table);
+
+// JSON text safe inside a <script> element: every '<' written as \u003c (still the same JSON),
+// so no "</script" or "<!--" can appear.
+std::string json_for_script(const nlohmann::ordered_json& value);
+
+// The whole page. Pure function of its inputs and the compiled-in bundle.
+std::string assemble_report_html(const ReportInputs& inputs);
+
+}  // namespace seatsim

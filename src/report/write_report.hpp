@@ -1,0 +1,29 @@
+#pragma once
+// `seatsim report DIR` and the end of `seatsim run`: DIR/channels.csv, DIR/summary.json and
+// DIR/model.json in, DIR/report.html out.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace seatsim {
+
+struct ReportResult {
+  std::filesystem::path path;      // DIR/report.html
+  std::size_t bytes = 0;           // its size
+  std::vector<std::string> notes;  // inputs the page shows in part (e.g. a channel with no unit suffix)
+};
+
+// Reads and checks the three files, assembles the page and writes DIR/report.html atomically
+// (a temporary file in DIR, then rename over the old one: a reader sees the old page or the
+// new, never half of one, and a failed run leaves the old page). Throws ReportError (what():
+// file, line/key, what was found and what was expected) on a missing or invalid input or a
+// failed write; nothing is written then.
+ReportResult write_report(const std::filesystem::path& dir);
+
+// Writes `content` to `path` through a temporary file in the same folder and a rename.
+// Throws ReportError on failure and removes the temporary file.
+void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+
+}  // namespace seatsim

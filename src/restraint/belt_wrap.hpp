@@ -1,0 +1,82 @@
+#pragma once
+// Geometry of a belt strand wrapped over a torso ellipsoid (Laananen, SOM-LA, "External Forces",
+// Fig. 5: belt loads are carried by ellipsoidal surfaces fixed to the upper and lower torso).
+//
+// The strand runs from an end point P (an anchor) to an end point Q (an anchor or the buckle).
+// Its path is taken in the plane through P, Q and the current contact point C (the belt's
+// position on the body, a state): straight from P to the tangent ("lift-off") point on the cut
+// ellipse, along the ellipse arc, straight to Q. This is the planar approximation the brief allows
+// in place of a geodesic; docs/restraint.md §2 gives the construction and its limits.
+// World (inertial) frame, SI units (m, rad).
+#include "math/types.hpp"
+
+namespace seatsim {
+
+// An ellipsoid fixed to a torso segment; its axes are the segment's principal axes.
+struct BeltEllipsoid {
+  Vec3 center = Vec3::Zero();     // segment frame, m, from the segment mass centre
+  Vec3 semi_axes = Vec3::Ones();  // (x, y, z) semi-axes, m, all > 0
+};
+
+// Pose and velocity of a torso segment as the occupant module knows it.
+struct RestraintBodyMotion {
+  Vec3 position = Vec3::Zero();          // mass-centre position, world, m
+  Mat3 rotation = Mat3::Identity();      // segment axes -> world (columns are x_n, y_n, z_n)
+  Vec3 velocity = Vec3::Zero();          // mass-centre velocity, world, m/s
+  Vec3 angular_velocity = Vec3::Zero();  // world, rad/s
+};
+
+// The planar wrapped path of one strand. When `wrapped` is false the strand is straight from
+// P to Q and loads no body; the arc fields are then meaningless.
+struct BeltPath {
+  bool wrapped = false;
+  double length = 0.0;       // m, whole path P -> Q
+  double length_p = 0.0;     // m, P -> application point along the path (capstan side P)
+  double straight_p = 0.0;   // m, straight part P -> lift_p
+  double straight_q = 0.0;   // m, straight part lift_q -> Q
+  double wrap_angle = 0.0;   // rad, turning of the belt direction over the arc (capstan angle)
+  Vec3 lift_p = Vec3::Zero();  // world, where the belt leaves the surface towards P
+  Vec3 lift_q = Vec3::Zero();  // world, where the belt leaves the surface towards Q
+  Vec3 dir_p = Vec3::Zero();   // unit, world: belt direction at lift_p pointing to P (pull of side P on the arc)
+  Vec3 dir_q = Vec3::Zero();   // unit, world: belt direction at lift_q pointing to Q
+  Vec3 application_point = Vec3::Zero();  // world, point of the arc whose in-plane normal is along dir_p + dir_q
+  Vec3 normal = Vec3::Zero();             // unit outward surface normal there, world
+  // Cut ellipse X(psi) = origin + rho (-cos(psi) u + sin(psi) v), psi in [psi_p, psi_q] on the arc.
+  Vec3 origin = Vec3::Zero();  // world, m
+  Vec3 u = Vec3::Zero();       // world, m (conjugate semi-diameter direction, scaled by semi-axes)
+  Vec3 v = Vec3::Zero();       // world, m
+  double rho = 0.0;            // radius of the cut circle in the unit-sphere image, -
+  double psi_p = 0.0;          // rad, lift-off parameter on the P side
+  double psi_q = 0.0;          // rad, lift-off parameter on the Q side (> psi_p when wrapped)
+  double psi_application = 0.0;  // rad
+};
+
+// World centre of the ellipsoid for a segment pose.
+Vec3 ellipsoid_center_world(const BeltEllipsoid& e, const RestraintBodyMotion& body);
+
+// Wraps the strand P -> Q over the ellipsoid in the plane through P, Q and point C (world; C
+// marks the side of the line PQ the belt lies on). Pure, no allocation.
+BeltPath wrap_belt(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p, const Vec3& q,
+                   const Vec3& c);
+
+// Wraps in the plane containing P, Q and the direction `side` (world, need not be unit or
+// orthogonal to PQ) on the side `side` points to.
+BeltPath wrap_belt_toward(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p, const Vec3& q,
+                          const Vec3& side);
+
+// Point X(psi) and forward tangent dX/dpsi of the cut ellipse, world.
+Vec3 belt_arc_point(const BeltPath& path, double psi);
+Vec3 belt_arc_tangent(const BeltPath& path, double psi);
+// Arc length of the cut ellipse between psi_a <= psi_b (composite 4-point Gauss-Legendre), m.
+double belt_arc_length(const BeltPath& path, double psi_a, double psi_b);
+// Parameter on the arc (clamped to [psi_p, psi_q]) where the in-plane normal is opposite to
+// `force` (the force the belt puts on the body): the paper's point of application.
+double belt_application_parameter(const BeltPath& path, const Vec3& force);
+// Outward unit surface normal of the ellipsoid at world point x (x on or near the surface).
+Vec3 ellipsoid_normal(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& x);
+// Level-set value |S^-1 R^T (x - c)| - 1 (< 0 inside) and its world gradient.
+double ellipsoid_level(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& x, Vec3* gradient);
+// Velocity of the material point of the segment at world point x, m/s.
+Vec3 body_point_velocity(const RestraintBodyMotion& body, const Vec3& x);
+
+}  // namespace seatsim

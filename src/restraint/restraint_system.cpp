@@ -1,0 +1,469 @@
+#include "restraint/restraint_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "restraint/belt_sliding.hpp"
+#include "restraint/buckle.hpp"
+#include "restraint/scalar_root.hpp"
+
+namespace seatsim {
+namespace {
+
+constexpr std::array<RestraintAssumption, 7> kAssumptions{{
+    {"restraint.belt_path_planar",
+     "belt path on a torso ellipsoid taken in the plane through its two ends and its contact point "
+     "(tangent-arc-tangent), not a geodesic; the plane turns about the ends' line to slide (docs/restraint.md §2)"},
+    {"restraint.application_point",
+     "belt load applied where the cut ellipse's in-plane normal is along the resultant (the paper: where the "
+     "force is normal to the surface); exact for a normal section"},
+    {"restraint.buckle_contact_stiffness",
+     "buckle-on-pelvis penalty 1e6 N/m (default): 10 kN of lap load sinks the buckle 1 cm, small against torso "
+     "dimensions; tissue compliance belongs to the cushion/contact model, not to this constraint"},
+    {"restraint.asis_point",
+     "default ASIS on the pelvis ellipsoid's front x-z section 30 deg above its centre: a geometric stand-in, "
+     "not a measured landmark (give asis_point from a dummy drawing)"},
+    {"restraint.submarining_min_tension",
+     "submarining criterion applied once a lap section carries >= 100 N: above fitting preloads (tens of N), "
+     "well below crash loads (kN)"},
+    {"restraint.rate_terms",
+     "webbing rate of Eq. (3) from dL/dt of the rigid-body wrap (envelope theorem); buckle velocity taken as the "
+     "pelvis material velocity at B; reel payout rate not subtracted"},
+    {"restraint.sliding_lag",
+     "belt sliding over the body and capstan splits are updated at accepted steps; within a step the belt "
+     "plane moves with the body"},
+}};
+
+const BeltEllipsoid& surface_of(const RestraintModel& m, RestraintBody b) {
+  return b == RestraintBody::pelvis ? m.pelvis_surface : m.upper_torso_surface;
+}
+const RestraintBodyMotion& motion_of(const RestraintInput& in, RestraintBody b) {
+  return b == RestraintBody::pelvis ? in.pelvis : in.upper_torso;
+}
+
+// Tensions of a section for given path lengths, with capstan slip along the belt and the reel.
+struct SideTensions {
+  double t1 = 0.0, t2 = 0.0;  // N, anchor side, buckle side
+  double d1 = 0.0, d2 = 0.0;  // m, deflections fed to the curves
+  double split = 0.0;         // m
+};
+
+class SectionSolver {
+ public:
+  SectionSolver(const BeltSectionModel& m, const BeltSectionState& s, const BeltPath& path, double rate1,
+                double rate2, double rate)
+      : m_(m), s_(s), path_(path), rate1_(rate1), rate2_(rate2), rate_(rate) {}
+
+  // Tensions with `payout` (m) of extra webbing on the anchor side.
+  SideTensions tensions(double payout) const {
+    SideTensions t;
+    const double l0 = m_.webbing.free_length;
+    const double l = path_.length;
+    if (m_.webbing.friction <= 0.0 || !path_.wrapped) {
+      // No friction on the body: one tension, one elongation for the whole section.
+      const double d = l - (l0 + payout);
+      t.d1 = t.d2 = d;
+      t.t1 = t.t2 = webbing_tension(m_.webbing, s_.webbing[0], d, rate_);
+      t.split = (l0 + payout) * path_.length_p / l - payout;
+      return t;
+    }
+    const double l1 = path_.length_p, l2 = l - l1;
+    auto at = [&](double split, SideTensions& r) {
+      const double a1 = std::max(split + payout, 1e-9), a2 = std::max(l0 - split, 1e-9);
+      r.split = split;
+      r.d1 = (l1 - a1) / a1 * l0;
+      r.d2 = (l2 - a2) / a2 * l0;
+      r.t1 = webbing_tension(m_.webbing, s_.webbing[0], r.d1, rate1_ * l0 / a1);
+      r.t2 = webbing_tension(m_.webbing, s_.webbing[1], r.d2, rate2_ * l0 / a2);
+    };
+    at(s_.split, t);
+    // Capstan: the belt holds on the body while T_high <= e^(mu theta) T_low (Euler-Eytelwein).
+    const double e = std::exp(m_.webbing.friction * path_.wrap_angle);
+    if (t.t1 > e * t.t2) {
+      // Webbing slides from the buckle side to the anchor side: more split, until T1 = e T2.
+      auto h = [&](double sp) { SideTensions r; at(sp, r); return r.t1 - e * r.t2; };
+      const double hi = std::max(s_.split, l1 - payout);
+      const double sp = find_bracketed_root(h, s_.split, hi, t.t1 - e * t.t2, h(hi), 1e-12, 60);
+      at(sp, t);
+    } else if (t.t2 > e * t.t1) {
+      auto h = [&](double sp) { SideTensions r; at(sp, r); return r.t2 - e * r.t1; };
+      const double lo = std::min(s_.split, l0 - l2);
+      const double sp = find_bracketed_root(h, lo, s_.split, h(lo), t.t2 - e * t.t1, 1e-12, 60);
+      at(sp, t);
+    }
+    return t;
+  }
+
+ private:
+  const BeltSectionModel& m_;
+  const BeltSectionState& s_;
+  const BeltPath& path_;
+  double rate1_, rate2_, rate_;
+};
+
+}  // namespace
+
+void compute_section_forces(const BeltSectionModel& m, const BeltSectionState& s, const BeltEllipsoid& surface,
+                      const RestraintBodyMotion& body, const Vec3& p, const Vec3& vp, const Vec3& q, const Vec3& vq,
+                            BeltSectionForces& out, double* stiffness, double* straight_q) {
+  const Vec3 contact = body.position + body.rotation * s.contact;
+  const BeltPath path = wrap_belt(surface, body, p, q, contact);
+  // dL/dt of the taut path: only the ends' motion relative to the body at the lift-off points
+  // counts (envelope theorem for the wrap over a rigid body).
+  double rate1, rate2;
+  if (path.wrapped) {
+    rate1 = path.dir_p.dot(vp - body_point_velocity(body, path.lift_p));
+    rate2 = path.dir_q.dot(vq - body_point_velocity(body, path.lift_q));
+  } else {
+    rate1 = 0.5 * path.dir_q.dot(vq - vp);
+    rate2 = rate1;
+  }
+  const double rate = rate1 + rate2;
+  const SectionSolver solver(m, s, path, rate1, rate2, rate);
+
+  SideTensions t;
+  out.reel_locked = m.reel.present && s.reel.locked;
+  out.spool_deflection = 0.0;
+  if (m.reel.present && !s.reel.locked) {
+    // Free reel: the strap is held taut at the retraction force; it pays out whatever the
+    // path needs (free length + payout + elongation at that force = path length).
+    const double dr = elongation_at_force(m.webbing.curve, m.reel.retraction_force);
+    const double payout = path.length - m.webbing.free_length - dr;
+    t.t1 = t.t2 = m.reel.retraction_force;
+    t.d1 = t.d2 = dr;
+    t.split = (m.webbing.free_length + payout) * path.length_p / path.length - payout;
+    out.reel_payout = payout;
+  } else if (out.reel_locked) {
+    // Locked reel in series with the webbing: spool force(x) = anchor-side tension(payout).
+    const double p0 = s.reel.payout_at_lock;
+    auto f = [&](double x) {
+      return contact_force(m.reel.spool, s.reel.spool, x, 0.0) - solver.tensions(p0 + x).t1;
+    };
+    const double xmax = std::max(0.0, path.length - m.webbing.free_length - p0);
+    const double x = find_bracketed_root(f, 0.0, xmax, f(0.0), f(xmax), 1e-12, 60);
+    t = solver.tensions(p0 + x);
+    out.spool_deflection = x;
+    out.reel_payout = p0 + x;
+  } else {
+    t = solver.tensions(0.0);
+    out.reel_payout = 0.0;
+  }
+
+  out.active = true;
+  out.length = path.length;
+  out.rate = rate;
+  out.tension_anchor = t.t1;
+  out.tension_buckle = t.t2;
+  out.deflection_anchor = t.d1;
+  out.deflection_buckle = t.d2;
+  out.split = t.split;
+  out.wrap_angle = path.wrapped ? path.wrap_angle : 0.0;
+  out.anchor_force = -t.t1 * path.dir_p;
+  out.buckle_force = -t.t2 * path.dir_q;
+  out.lift_anchor = path.lift_p;
+  out.lift_buckle = path.lift_q;
+  out.in_contact = path.wrapped && (t.t1 + t.t2) > 0.0;
+  if (out.in_contact) {
+    out.body_force = t.t1 * path.dir_p + t.t2 * path.dir_q;
+    out.application_point = t.t1 == t.t2 ? path.application_point
+                                         : belt_arc_point(path, belt_application_parameter(path, out.body_force));
+    out.contact_normal = ellipsoid_normal(surface, body, out.application_point);
+  } else {
+    out.body_force = Vec3::Zero();
+    out.application_point = path.wrapped ? path.application_point : contact;
+    out.contact_normal = Vec3::Zero();
+  }
+  // Stiffness dT/dL of the buckle side for the buckle Newton iteration (by a 1 um difference).
+  constexpr double kDl = 1e-6;
+  const double a2 = m.webbing.friction > 0.0 && path.wrapped ? std::max(m.webbing.free_length - t.split, 1e-9)
+                                                              : m.webbing.free_length;
+  const double dd = kDl * m.webbing.free_length / a2;
+  const double dt2 = webbing_tension(m.webbing, s.webbing[1], t.d2 + dd, rate) - t.t2;
+  if (stiffness != nullptr) *stiffness = (m.reel.present && !s.reel.locked) ? 0.0 : std::max(0.0, dt2 / kDl);
+  if (straight_q != nullptr) *straight_q = path.wrapped ? path.straight_q : path.length;
+}
+
+bool section_active(RestraintConfiguration c, int section) {
+  switch (section) {
+    case kLapLeftSection:
+    case kLapRightSection: return true;
+    case kShoulderSection: return c != RestraintConfiguration::lap;
+    case kShoulderRightSection: return c == RestraintConfiguration::lap_double_harness;
+    default: return false;
+  }
+}
+
+Vec3 default_asis_point(const BeltEllipsoid& pelvis) {
+  constexpr double kElevation = 30.0 * kPi / 180.0;  // assumption "restraint.asis_point"
+  return pelvis.center + Vec3(pelvis.semi_axes.x() * std::cos(kElevation), 0.0,
+                              pelvis.semi_axes.z() * std::sin(kElevation));
+}
+
+void check_restraint_model(const RestraintModel& m) {
+  constexpr std::array<const char*, 4> kNames = {"restraint.lap_left", "restraint.lap_right", "restraint.shoulder",
+                                                 "restraint.shoulder_right"};
+  for (int i = 0; i < kBeltSectionCount; ++i) {
+    if (!section_active(m.configuration, i)) continue;
+    const BeltSectionModel& s = m.sections[i];
+    check_webbing(s.webbing, kNames[i]);
+    check_inertia_reel(s.reel, std::string(kNames[i]) + ".reel");
+    if (s.anchor < 0 || s.anchor >= kBeltSectionCount)
+      throw std::invalid_argument(std::string(kNames[i]) + ": anchor index must be 0..3 (A1..A4), found " +
+                                  std::to_string(s.anchor));
+  }
+  for (const BeltEllipsoid* e : {&m.pelvis_surface, &m.upper_torso_surface})
+    if (!(e->semi_axes.minCoeff() > 0.0))
+      throw std::invalid_argument("restraint: belt ellipsoid semi-axes must be > 0 m");
+  if (!(m.buckle_contact_stiffness > 0.0))
+    throw std::invalid_argument("restraint.buckle_contact_stiffness must be > 0 N/m, found " +
+                                std::to_string(m.buckle_contact_stiffness));
+  if (m.buckle_max_iterations < 1) throw std::invalid_argument("restraint.buckle_max_iterations must be >= 1");
+}
+
+double section_path_length(const RestraintModel& m, const RestraintState& s, const RestraintInput& in, int i) {
+  const BeltSectionModel& sm = m.sections[i];
+  const RestraintBodyMotion& body = motion_of(in, sm.body);
+  const Vec3 contact = body.position + body.rotation * s.sections[i].contact;
+  return wrap_belt(surface_of(m, sm.body), body, in.anchor_position[sm.anchor], s.buckle_position, contact).length;
+}
+
+RestraintState make_restraint_state(const RestraintModel& m, const RestraintInput& in, const Vec3& buckle) {
+  RestraintState s;
+  s.buckle_position = buckle;
+  for (int i = 0; i < kBeltSectionCount; ++i) {
+    if (!section_active(m.configuration, i)) continue;
+    const BeltSectionModel& sm = m.sections[i];
+    const BeltEllipsoid& e = surface_of(m, sm.body);
+    const RestraintBodyMotion& body = motion_of(in, sm.body);
+    const Vec3& p = in.anchor_position[sm.anchor];
+    Vec3 contact = body.position + body.rotation * sm.initial_contact;
+    if (sm.webbing.friction <= 0.0) contact = slide_belt_frictionless(e, body, p, buckle, contact).contact;
+    s.sections[i].contact = body.rotation.transpose() * (contact - body.position);
+    const BeltPath path = wrap_belt(e, body, p, buckle, contact);
+    s.sections[i].split = path.length > 0.0 ? sm.webbing.free_length * path.length_p / path.length : 0.0;
+  }
+  return s;
+}
+
+namespace {
+
+// Sum of the sections' pulls on a buckle at b (N, world), with their linearisation; fills the
+// per-section outputs.
+Vec3 sum_section_pulls(const RestraintModel& m, const RestraintState& s, const RestraintInput& in, const Vec3& b,
+                       std::array<BeltSectionForces, kBeltSectionCount>& sections, Mat3* jacobian, double* sum_t) {
+  const Vec3 vb = body_point_velocity(in.pelvis, b);
+  Vec3 r = Vec3::Zero();
+  Mat3 j = Mat3::Zero();
+  double total = 0.0;
+  for (int i = 0; i < kBeltSectionCount; ++i) {
+    BeltSectionForces& f = sections[i];
+    if (!section_active(m.configuration, i)) {
+      f = BeltSectionForces{};
+      continue;
+    }
+    const BeltSectionModel& sm = m.sections[i];
+    double k = 0.0, lq = 0.0;
+    compute_section_forces(sm, s.sections[i], surface_of(m, sm.body), motion_of(in, sm.body),
+                           in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor], b, vb, f, &k, &lq);
+    r += f.buckle_force;
+    total += f.tension_buckle;
+    const double lb = f.buckle_force.norm();
+    if (lb > 0.0 || k > 0.0) {
+      const Vec3 e = lb > 0.0 ? Vec3(f.buckle_force / lb) : Vec3((f.lift_buckle - b).normalized());
+      if (e.allFinite()) j += section_pull_jacobian(e, f.tension_buckle, k, lq);
+    }
+  }
+  if (jacobian != nullptr) *jacobian = j;
+  if (sum_t != nullptr) *sum_t = total;
+  return r;
+}
+
+// Free (frictionless) equilibrium of the buckle by damped Newton from b; penalty contact with
+// the pelvis. Returns the contact force; updates b, iterations and convergence.
+BuckleContact solve_free_buckle(const RestraintModel& m, const RestraintState& s, const RestraintInput& in, Vec3& b,
+                                std::array<BeltSectionForces, kBeltSectionCount>& sections, int* iterations,
+                                bool* converged) {
+  BuckleContact contact;
+  *converged = false;
+  int it = 0;
+  for (;; ++it) {
+    Mat3 j;
+    double sum_t = 0.0;
+    Vec3 r = sum_section_pulls(m, s, in, b, sections, &j, &sum_t);
+    contact = compute_buckle_contact(m.pelvis_surface, in.pelvis, b, m.buckle_contact_stiffness);
+    r += contact.force;
+    j += contact.jacobian;
+    if (r.norm() <= m.buckle_tolerance + 1e-6 * sum_t) {
+      *converged = true;
+      break;
+    }
+    if (it + 1 >= m.buckle_max_iterations) break;
+    // Newton step, capped at 2 cm so a poor linearisation cannot throw B through the body.
+    Vec3 step = buckle_newton_step(r, j);
+    const double n = step.norm();
+    if (n > 0.02) step *= 0.02 / n;
+    b += step;
+  }
+  *iterations = it + 1;
+  return contact;
+}
+
+// Tangential and pressing (normal) parts of the sections' pull on a buckle resting on the pelvis.
+void buckle_surface_load(const RestraintModel& m, const RestraintInput& in, const Vec3& b, const Vec3& pull,
+                         double* tangential, double* normal) {
+  const Vec3 n = ellipsoid_normal(m.pelvis_surface, in.pelvis, b);
+  const double fn = pull.dot(n);
+  *normal = -fn;
+  *tangential = (pull - fn * n).norm();
+}
+
+// Radial projection (in the unit-sphere image) of x onto the pelvis ellipsoid.
+Vec3 project_on_pelvis(const RestraintModel& m, const RestraintInput& in, const Vec3& x) {
+  const BeltEllipsoid& e = m.pelvis_surface;
+  const Vec3 c = ellipsoid_center_world(e, in.pelvis);
+  const Vec3 local = in.pelvis.rotation.transpose() * (x - c);
+  const double r = local.cwiseQuotient(e.semi_axes).norm();
+  return r > 0.0 ? Vec3(c + in.pelvis.rotation * (local / r)) : x;
+}
+
+}  // namespace
+
+void compute_restraint_forces(const RestraintModel& m, const RestraintState& s, const RestraintInput& in,
+                              RestraintForces& out) {
+  Vec3 b = s.buckle_position;
+  BuckleContact contact;
+  out.buckle_stuck = false;
+  if (m.buckle_friction > 0.0 && s.buckle_on_pelvis) {
+    // Buckle held on the pelvis by friction: it moves with the pelvis and the pelvis takes the
+    // sections' pull, as long as the pull presses it on (N > 0). The slip check is at commit.
+    b = in.pelvis.position + in.pelvis.rotation * s.buckle_on_pelvis_at;
+    const Vec3 pull = sum_section_pulls(m, s, in, b, out.sections, nullptr, nullptr);
+    const Vec3 n = ellipsoid_normal(m.pelvis_surface, in.pelvis, b);
+    if (pull.dot(n) < 0.0) {
+      out.buckle_stuck = true;
+      out.buckle_converged = true;
+      out.buckle_iterations = 1;
+      contact.force = -pull;
+    }
+  }
+  if (!out.buckle_stuck)
+    contact = solve_free_buckle(m, s, in, b, out.sections, &out.buckle_iterations, &out.buckle_converged);
+  out.buckle_position = b;
+  out.buckle_contact_force = contact.force;
+
+  // Loads on the torso segments: belt resultants at their application points, and the buckle
+  // pressing on the pelvis (reaction of the contact force).
+  out.pelvis = SegmentWrench{};
+  out.upper_torso = SegmentWrench{};
+  out.pelvis_belt_load = Vec3::Zero();
+  out.chest_belt_load = Vec3::Zero();
+  out.lap_belt_loaded = false;
+  out.lap_belt_height_above_asis = -1e9;
+  for (int i = 0; i < kBeltSectionCount; ++i) {
+    const BeltSectionForces& f = out.sections[i];
+    if (!f.active || !f.in_contact) continue;
+    const RestraintBody body = m.sections[i].body;
+    const RestraintBodyMotion& mo = motion_of(in, body);
+    SegmentWrench& w = body == RestraintBody::pelvis ? out.pelvis : out.upper_torso;
+    w.force += f.body_force;
+    w.moment += (f.application_point - mo.position).cross(f.body_force);
+    (body == RestraintBody::pelvis ? out.pelvis_belt_load : out.chest_belt_load) += f.body_force;
+    if ((i == kLapLeftSection || i == kLapRightSection) &&
+        std::max(f.tension_anchor, f.tension_buckle) >= m.submarining_min_tension) {
+      out.lap_belt_loaded = true;
+      out.lap_belt_height_above_asis = std::max(out.lap_belt_height_above_asis,
+                                                height_above_asis(in.pelvis, m.asis_point, f.application_point));
+    }
+  }
+  out.pelvis.force -= contact.force;
+  out.pelvis.moment += (b - in.pelvis.position).cross(-contact.force);
+  out.pelvis_belt_load -= contact.force;
+  out.submarining = out.lap_belt_loaded && out.lap_belt_height_above_asis > 0.0;
+}
+
+namespace {
+
+// Buckle at an accepted step: stick, or slide over the pelvis until |F_t| = mu N (bisection
+// between the stuck point and the frictionless equilibrium, on the surface), or lift off.
+void commit_buckle(const RestraintModel& m, RestraintState& s, const RestraintInput& in, const RestraintForces& f) {
+  s.buckle_position = f.buckle_position;
+  if (!(m.buckle_friction > 0.0)) return;
+  auto rest_at = [&](const Vec3& x) {
+    s.buckle_position = x;
+    s.buckle_on_pelvis = true;
+    s.buckle_on_pelvis_at = in.pelvis.rotation.transpose() * (x - in.pelvis.position);
+  };
+  if (!f.buckle_stuck) {
+    // Free solution: it rests on the pelvis from now on if it touches it.
+    if (f.buckle_contact_force.squaredNorm() > 0.0) rest_at(project_on_pelvis(m, in, f.buckle_position));
+    else s.buckle_on_pelvis = false;
+    return;
+  }
+  std::array<BeltSectionForces, kBeltSectionCount> scratch;
+  double ft = 0.0, fn = 0.0;
+  const Vec3 b0 = f.buckle_position;
+  buckle_surface_load(m, in, b0, -f.buckle_contact_force, &ft, &fn);
+  if (ft <= m.buckle_friction * fn) return;  // stuck: stays where it is on the pelvis
+  Vec3 bf = b0;
+  int iterations = 0;
+  bool converged = false;
+  RestraintState free_state = s;
+  free_state.buckle_on_pelvis = false;
+  solve_free_buckle(m, free_state, in, bf, scratch, &iterations, &converged);
+  bf = project_on_pelvis(m, in, bf);
+  auto excess = [&](double t) {
+    const Vec3 x = project_on_pelvis(m, in, b0 + t * (bf - b0));
+    const Vec3 pull = sum_section_pulls(m, s, in, x, scratch, nullptr, nullptr);
+    double a = 0.0, n = 0.0;
+    buckle_surface_load(m, in, x, pull, &a, &n);
+    return a - m.buckle_friction * std::max(n, 0.0);
+  };
+  double lo = 0.0, hi = 1.0;
+  if (excess(hi) > 0.0) lo = hi;
+  for (int it = 0; it < 30 && hi - lo > 1e-6; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (excess(mid) > 0.0) lo = mid; else hi = mid;
+  }
+  rest_at(project_on_pelvis(m, in, b0 + hi * (bf - b0)));
+}
+
+}  // namespace
+
+void commit_restraint_state(const RestraintModel& m, RestraintState& s, const RestraintInput& in,
+                            const RestraintForces& f, double time, double dt) {
+  for (int i = 0; i < kBeltSectionCount; ++i) {
+    if (!section_active(m.configuration, i)) continue;
+    const BeltSectionModel& sm = m.sections[i];
+    BeltSectionState& ss = s.sections[i];
+    const BeltSectionForces& sf = f.sections[i];
+    commit_deflection(sm.webbing.curve, ss.webbing[0], sf.deflection_anchor);
+    commit_deflection(sm.webbing.curve, ss.webbing[1], sf.deflection_buckle);
+    ss.split = sf.split;
+    if (sm.reel.present) {
+      if (ss.reel.locked) {
+        commit_deflection(sm.reel.spool, ss.reel.spool, sf.spool_deflection);
+        ss.reel.payout = sf.reel_payout;
+      } else {
+        ss.reel.payout = sf.reel_payout;
+        update_reel_lock(sm.reel, ss.reel, sf.rate, time, dt);
+      }
+    }
+    // Belt sliding over the body (frictionless: to least length; else friction-limited).
+    if (sf.tension_anchor + sf.tension_buckle > 0.0) {
+      const BeltEllipsoid& e = surface_of(m, sm.body);
+      const RestraintBodyMotion& body = motion_of(in, sm.body);
+      const Vec3 contact = body.position + body.rotation * ss.contact;
+      const BeltSlideResult r = slide_belt(e, body, in.anchor_position[sm.anchor], f.buckle_position, contact,
+                                           sm.webbing.friction, sf.tension_anchor, sf.tension_buckle);
+      ss.contact = body.rotation.transpose() * (r.contact - body.position);
+    }
+  }
+  commit_buckle(m, s, in, f);
+  update_submarining(s.submarining, f.submarining, f.lap_belt_loaded ? f.lap_belt_height_above_asis : -1e9, time);
+}
+
+std::span<const RestraintAssumption> restraint_assumptions() { return kAssumptions; }
+
+}  // namespace seatsim

@@ -1,0 +1,170 @@
+#pragma once
+// seatsim's restraint system (Laananen, SOM-LA, "External Forces", Fig. 5): lap belt alone, lap
+// belt with a diagonal shoulder belt over either shoulder, or lap belt with a double shoulder
+// harness. Sections run from anchors A1..A4 (seat or airframe; the caller passes their current
+// world positions and velocities) to the massless buckle B, wrap the lower-torso (lap) or
+// upper-torso (shoulder) ellipsoid, and slide over it. Output: section tensions, the belt loads on
+// the pelvis and chest and the wrenches to add to the occupant.
+//
+// Use: compute_restraint_forces() at every right-hand-side evaluation (pure: the state is
+// const), commit_restraint_state() once per accepted step (hysteresis, belt positions, buckle,
+// reel, submarining). World (inertial) frame, SI units.
+#include <array>
+#include <span>
+#include <string_view>
+
+#include "math/wrench.hpp"
+#include "restraint/belt_wrap.hpp"
+#include "restraint/inertia_reel.hpp"
+#include "restraint/submarining.hpp"
+#include "restraint/webbing.hpp"
+
+namespace seatsim {
+
+inline constexpr int kBeltSectionCount = 4;
+// Section slots. Diagonal belt: kShoulderSection from A3. Double harness: kShoulderSection is the
+// left strap (A3 over the left shoulder), kShoulderRightSection the right strap (A4).
+inline constexpr int kLapLeftSection = 0;        // A1 - B
+inline constexpr int kLapRightSection = 1;       // A2 - B
+inline constexpr int kShoulderSection = 2;       // A3 - B over the chest
+inline constexpr int kShoulderRightSection = 3;  // A4 - B (double harness only)
+
+enum class RestraintConfiguration { lap, lap_diagonal_left, lap_diagonal_right, lap_double_harness };
+enum class RestraintBody { pelvis, upper_torso };
+
+struct BeltSectionModel {
+  WebbingModel webbing;                     // table, free length (slack included), friction on the body
+  int anchor = 0;                           // 0..3 = A1..A4, index into RestraintInput anchors
+  RestraintBody body = RestraintBody::pelvis;  // ellipsoid the section wraps
+  Vec3 initial_contact = Vec3::Zero();      // segment frame, m: where the belt first lies on the body
+  InertiaReelModel reel;                    // optional inertia reel at the anchor (shoulder straps)
+};
+
+struct RestraintModel {
+  RestraintConfiguration configuration = RestraintConfiguration::lap_diagonal_left;
+  std::array<BeltSectionModel, kBeltSectionCount> sections;  // unused slots are ignored
+  BeltEllipsoid pelvis_surface;      // lower-torso belt surface, pelvis axes
+  BeltEllipsoid upper_torso_surface; // upper-torso belt surface, upper-torso axes
+  // Penalty stiffness of the buckle on the pelvis ellipsoid, N/m. Assumption (see
+  // restraint_assumptions()): stiff enough that 10 kN of lap load sinks the buckle 1 cm.
+  double buckle_contact_stiffness = 1.0e6;
+  // Coulomb friction of the buckle on the pelvis, -. > 0: a buckle resting on the pelvis sticks
+  // to it (moves with the pelvis) until the tangential pull exceeds mu N, then slides at the
+  // accepted step to where |F_t| = mu N. 0: the buckle slides freely (pure Newton equilibrium).
+  double buckle_friction = 0.0;
+  Vec3 asis_point = Vec3::Zero();    // pelvis axes, m: anterior-superior iliac spine (submarining line)
+  double submarining_min_tension = 100.0;  // N, lap tension from which the criterion applies
+  int buckle_max_iterations = 12;          // Newton cap per evaluation
+  // N, force residual accepted at the buckle, plus 1e-6 x the sum of tensions: 0.01 N is far below
+  // any belt load of interest and above the geometric round-off floor (~1e-3 N at 1e5 N/m).
+  double buckle_tolerance = 1e-2;
+};
+
+// Which slots a configuration uses.
+bool section_active(RestraintConfiguration c, int section);
+
+// Default ASIS point: on the pelvis ellipsoid's x-z section, 30 deg above its centre, in front.
+// An assumption listed by restraint_assumptions(); replace it with a measured pelvis landmark.
+Vec3 default_asis_point(const BeltEllipsoid& pelvis);
+
+// Load-time check of the model; throws std::invalid_argument naming the section.
+void check_restraint_model(const RestraintModel& m);
+
+// Per-evaluation inputs from the seat, airframe and occupant modules.
+struct RestraintInput {
+  std::array<Vec3, kBeltSectionCount> anchor_position{};  // A1..A4, world, m
+  std::array<Vec3, kBeltSectionCount> anchor_velocity{};  // world, m/s
+  RestraintBodyMotion pelvis;       // lower-torso segment (mass centre, axes, velocities)
+  RestraintBodyMotion upper_torso;  // upper-torso segment
+};
+
+struct BeltSectionState {
+  Vec3 contact = Vec3::Zero();  // segment frame, m: belt position on its ellipsoid (plane of the path)
+  double split = 0.0;           // m, free length on the anchor side of the application point (capstan)
+  std::array<ForceDeflectionState, 2> webbing{};  // [0] anchor side, [1] buckle side (mu = 0: equal)
+  InertiaReelState reel;
+};
+
+// Everything of the restraint that changes during a run, updated by commit_restraint_state().
+struct RestraintState {
+  std::array<BeltSectionState, kBeltSectionCount> sections{};
+  Vec3 buckle_position = Vec3::Zero();  // world, m, last accepted (warm start)
+  bool buckle_on_pelvis = false;        // resting (stuck) on the pelvis; only with buckle_friction > 0
+  Vec3 buckle_on_pelvis_at = Vec3::Zero();  // pelvis frame, m, where it rests then
+  SubmariningState submarining;
+};
+
+// What one section does at one evaluation.
+struct BeltSectionForces {
+  bool active = false;
+  bool in_contact = false;        // wrapped over its ellipsoid and taut
+  double length = 0.0;            // m, path length anchor -> buckle
+  double rate = 0.0;              // m/s, dL/dt
+  double tension_anchor = 0.0;    // N, anchor side (what a load cell near the anchor reads)
+  double tension_buckle = 0.0;    // N, buckle side (differs only with friction on the body)
+  double deflection_anchor = 0.0; // m, elongation fed to the webbing curve, anchor side
+  double deflection_buckle = 0.0; // m, buckle side
+  double split = 0.0;             // m, free length on the anchor side after capstan slip
+  double wrap_angle = 0.0;        // rad
+  double reel_payout = 0.0;       // m, webbing paid out by the reel (0 without a reel)
+  double spool_deflection = 0.0;  // m, payout since the reel locked
+  bool reel_locked = false;
+  Vec3 body_force = Vec3::Zero();         // N, world: resultant normal load on the body
+  Vec3 application_point = Vec3::Zero();  // world, m, where it acts (on the arc of contact)
+  Vec3 contact_normal = Vec3::Zero();     // unit outward surface normal there
+  Vec3 anchor_force = Vec3::Zero();       // N, world, on the anchor (for the seat/airframe)
+  Vec3 buckle_force = Vec3::Zero();       // N, world, on the buckle
+  Vec3 lift_anchor = Vec3::Zero();        // world, where the belt leaves the body toward the anchor
+  Vec3 lift_buckle = Vec3::Zero();        // world, toward the buckle
+};
+
+struct RestraintForces {
+  std::array<BeltSectionForces, kBeltSectionCount> sections{};
+  Vec3 buckle_position = Vec3::Zero();       // world, m, equilibrium this evaluation
+  Vec3 buckle_contact_force = Vec3::Zero();  // N, world, pelvis on buckle
+  int buckle_iterations = 0;
+  bool buckle_converged = false;
+  bool buckle_stuck = false;                 // held by friction on the pelvis this evaluation
+  SegmentWrench pelvis;       // all restraint loads on the lower torso (lap sections + buckle)
+  SegmentWrench upper_torso;  // shoulder sections
+  Vec3 pelvis_belt_load = Vec3::Zero();  // N, resultant normal load of the belts on the pelvis
+  Vec3 chest_belt_load = Vec3::Zero();   // N, on the upper torso
+  bool lap_belt_loaded = false;          // some lap section above submarining_min_tension
+  double lap_belt_height_above_asis = 0.0;  // m, highest loaded lap application point above the ASIS line
+  bool submarining = false;              // lap belt loaded and above the ASIS line
+};
+
+// One section between given end points P (anchor side) and Q (buckle side), with their
+// velocities (world): path, tensions (capstan slip and reel included), body load. `stiffness`
+// (dT/dL of the buckle side, N/m) and `straight_q` (m) feed the buckle Newton iteration; may be null.
+void compute_section_forces(const BeltSectionModel& m, const BeltSectionState& s, const BeltEllipsoid& surface,
+                            const RestraintBodyMotion& body, const Vec3& p, const Vec3& vp, const Vec3& q,
+                            const Vec3& vq, BeltSectionForces& out, double* stiffness = nullptr,
+                            double* straight_q = nullptr);
+
+// Initial state: belts at their initial contact points (frictionless sections settled to their
+// least-length position), buckle at `buckle_position` (world), fresh hysteresis.
+RestraintState make_restraint_state(const RestraintModel& m, const RestraintInput& in, const Vec3& buckle_position);
+
+// Path length (m) of a section for the current state: use it with fit_free_length() to fit the
+// belts at the initial position.
+double section_path_length(const RestraintModel& m, const RestraintState& s, const RestraintInput& in, int section);
+
+// One evaluation: buckle equilibrium, tensions, loads and wrenches. Pure (state unchanged), no
+// allocation, no exceptions.
+void compute_restraint_forces(const RestraintModel& m, const RestraintState& s, const RestraintInput& in,
+                              RestraintForces& out);
+
+// Accept a step at time t (s) of length dt (s): commit webbing and spool hysteresis, capstan
+// splits, reel locking, belt sliding over the body, buckle warm start, submarining record.
+void commit_restraint_state(const RestraintModel& m, RestraintState& s, const RestraintInput& in,
+                            const RestraintForces& f, double time, double dt);
+
+// Numbers this module chose without a measured source, for a run's `assumptions` list.
+struct RestraintAssumption {
+  std::string_view key;
+  std::string_view text;
+};
+std::span<const RestraintAssumption> restraint_assumptions();
+
+}  // namespace seatsim

@@ -1,0 +1,182 @@
+// Case -> occupant, rigid seat, cushions and floor (categories 4, 6, 7 of the paper's input).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "contact/surface_plane.hpp"
+#include "dynamics/kinematics.hpp"
+#include "sim/compile_case.hpp"
+
+namespace seatsim {
+namespace {
+
+ForceDeflectionCurve compile_curve(const Case& c, const std::string& base) {
+  const std::string key = base + ".force_deflection";
+  const Table& t = c.table(key);
+  if (t.x.size() != 3)
+    c.fail(key, fmt::format("needs exactly three points (the paper's Fig. 4 points 1, 2, 3), got {}", t.x.size()));
+  ForceDeflectionCurve curve;
+  for (std::size_t i = 0; i < 3; ++i) {
+    curve.deflection[i] = t.x[i];
+    curve.force[i] = t.y[i];
+  }
+  curve.rate_coefficient = c.number(base + ".rate_coefficient");
+  try {
+    check_force_deflection_curve(curve, key);
+  } catch (const std::invalid_argument& e) {
+    c.fail(key, e.what());
+  }
+  return curve;
+}
+
+Plane rectangle(const Vec3& centre, const Vec3& normal, const Vec3& u, double half_u, double half_v) {
+  Plane p;
+  p.point = centre;
+  p.normal = normal.normalized();
+  p.axis_u = u.normalized();
+  p.axis_v = p.normal.cross(p.axis_u);
+  p.half_u = half_u;
+  p.half_v = half_v;
+  p.bounded = true;
+  return p;
+}
+
+SurfaceShape to_shape(const BodySurface& s) {
+  switch (s.shape) {
+    case ContactShape::kEllipsoid: return make_ellipsoid(s.semi_axes.x(), s.semi_axes.y(), s.semi_axes.z());
+    case ContactShape::kSphere: return make_sphere(s.semi_axes.x());
+    case ContactShape::kCylinder: return make_cylinder(s.semi_axes.x(), s.semi_axes.z());
+  }
+  return make_sphere(s.semi_axes.x());
+}
+
+// Smallest signed distance above `plane` of any surface on the given segments (aircraft axes).
+double clearance(const Model& m, const OccupantData& d, const Plane& plane, std::initializer_list<Segment> segs) {
+  double lowest = 1e9;
+  for (const BodySurface& s : m.occupant.surfaces) {
+    if (std::find(segs.begin(), segs.end(), static_cast<Segment>(s.segment)) == segs.end()) continue;
+    const auto i = static_cast<std::size_t>(s.segment);
+    const Mat3 r = d.rotation[i] * s.orientation.toRotationMatrix();
+    const Vec3 centre = d.position[i] + d.rotation[i] * s.offset;
+    const double h = support_distance(to_shape(s), r, -plane.normal);
+    lowest = std::min(lowest, plane.normal.dot(centre - plane.point) - h);
+  }
+  return lowest;
+}
+
+}  // namespace
+
+void compile_occupant_and_seat(const Case& c, Model& m) {
+  // ---- occupant (category 7) --------------------------------------------------------------
+  m.occupant_type = c.text("occupant.type");
+  const OccupantKind kind = m.occupant_type == "human_50th" ? OccupantKind::kHuman50Male : OccupantKind::kHybrid2Dummy50;
+  std::string joints = c.text("occupant.joints");
+  if (joints == "auto") joints = kind == OccupantKind::kHuman50Male ? "human" : "dummy";
+  m.occupant = make_occupant(kind, joints == "human" ? JointKind::kHuman : JointKind::kDummy);
+  if (c.present("occupant.stature") || c.present("occupant.mass")) {
+    const double stature = c.present("occupant.stature") ? c.number("occupant.stature") : m.occupant.stature;
+    const double mass = c.present("occupant.mass") ? c.number("occupant.mass") : total_mass(m.occupant);
+    m.occupant = scale_occupant(m.occupant, stature, mass);
+  }
+  for (const auto& a : m.occupant.assumptions)
+    m.assumptions.push_back({std::string(a.tag), "", std::string(a.text)});
+  m.settle_time = c.number("occupant.settle_time");
+  SeatedPosture& p = m.posture;
+  p.pelvis_pitch = c.number("occupant.position.pelvis_pitch");
+  p.chest_pitch = c.number("occupant.position.chest_pitch");
+  p.head_pitch = c.number("occupant.position.head_pitch");
+  p.neck_pitch = 0.5 * (p.chest_pitch + p.head_pitch);
+  p.upper_arm_pitch = c.number("occupant.position.upper_arm_pitch");
+  p.forearm_pitch = c.number("occupant.position.forearm_pitch");
+  p.thigh_pitch = c.number("occupant.position.thigh_pitch");
+  p.leg_pitch = c.number("occupant.position.leg_pitch");
+
+  // ---- rigid seat (category 6): pan, back and floor planes in aircraft axes ------------------
+  RigidSeat& s = m.seat;
+  const auto rp = c.vector("seat.reference_point");
+  s.reference_point = Vec3(rp[0], rp[1], rp[2]);
+  s.pan_angle = c.number("seat.pan_angle");
+  s.back_angle = c.number("seat.back_angle");
+  s.pan_length = c.number("seat.pan_length");
+  s.back_height = c.number("seat.back_height");
+  s.width = c.number("seat.width");
+  s.floor_height = c.number("seat.floor_height");
+  const Vec3 fwd(std::cos(s.pan_angle), 0, std::sin(s.pan_angle));   // along the pan, forward
+  const Vec3 up(-std::sin(s.back_angle), 0, std::cos(s.back_angle));  // along the back, upward
+  const Plane pan = rectangle(s.reference_point + 0.5 * s.pan_length * fwd, Vec3(-fwd.z(), 0, fwd.x()), fwd,
+                              0.5 * s.pan_length, 0.5 * s.width);
+  const Plane back = rectangle(s.reference_point + 0.5 * s.back_height * up, Vec3(up.z(), 0, -up.x()), up,
+                               0.5 * s.back_height, 0.5 * s.width);
+  Plane floor;
+  floor.point = s.reference_point - Vec3(0, 0, s.floor_height);
+  floor.normal = Vec3::UnitZ();
+
+  // ---- cushions and floor (category 4) --------------------------------------------------------
+  ContactModel& cm = m.contact;
+  cm.segment_count = kNumSegments;
+  for (const BodySurface& b : m.occupant.surfaces)
+    add_surface(cm, std::string(b.name), to_shape(b), b.segment, b.offset, b.orientation.toRotationMatrix());
+  s.pan_plane = add_plane(cm, "seat_pan", pan);
+  s.back_plane = add_plane(cm, "seat_back", back);
+  s.floor_plane = add_plane(cm, "floor", floor);
+  const bool at_mass_center = c.text("occupant.force_application") == "mass_center";
+  struct PlaneSpec {
+    int plane;
+    const char* key;
+  };
+  for (const PlaneSpec ps : {PlaneSpec{s.pan_plane, "cushions.pan"}, PlaneSpec{s.back_plane, "cushions.back"},
+                             PlaneSpec{s.floor_plane, "cushions.floor"}}) {
+    const ForceDeflectionCurve curve = compile_curve(c, ps.key);
+    for (int i = 0; i < static_cast<int>(cm.surfaces.size()); ++i) {
+      ContactPair pair;
+      pair.surface = i;
+      pair.plane = ps.plane;
+      pair.curve = curve;
+      pair.friction.coefficient = c.number(std::string(ps.key) + ".friction");
+      if (at_mass_center) {
+        const bool pelvis_on_pan = ps.plane == s.pan_plane && cm.surfaces[static_cast<std::size_t>(i)].segment == 0;
+        pair.application = pelvis_on_pan ? ForceApplication::reference_point : ForceApplication::mass_center;
+        pair.reference_point = pelvis_on_pan ? 0 : -1;
+      }
+      add_pair(cm, pair);
+    }
+    if (!c.node(std::string(ps.key) + ".force_deflection").given)
+      m.assumptions.push_back({std::string(ps.key) + ".force_deflection",
+                               ps.plane == s.floor_plane ? "2 mm 200 N, 5 mm 1 kN, 10 mm 10 kN" : "10 mm 200 N, 50 mm 1.2 kN, 65 mm 10 kN",
+                               ps.plane == s.floor_plane
+                                   ? "assumption: a shoe heel on a rigid floor carries a standing weight in about 5 mm"
+                                   : "data.md 5.2 [D]: 75 mm polyurethane bottom cushion, three-point form"});
+  }
+  m.assumptions.push_back({"injury.head_strike_speed", "1 m/s",
+                           "assumption: a head contact is a strike (HIC over its interval) when it begins at 1 m/s or more"});
+  for (std::string_view a : contact_assumptions()) m.assumptions.push_back({"contact", "", std::string(a)});
+  try {
+    check_contact_model(cm);
+  } catch (const std::invalid_argument& e) {
+    c.fail("seat", e.what());
+  }
+
+  // ---- initial position (paper Fig. 9): place the posture with the pelvis at the origin, then
+  // move it so the lowest body surface just touches the pan and the rearmost the back. The
+  // settling before t = 0 then lets the weight load the cushions.
+  OccupantData d;
+  place_seated(m.occupant, m.posture, d);
+  for (int iter = 0; iter < 3; ++iter) {
+    const double dz_pan = clearance(m, d, pan, {Segment::kPelvis, Segment::kThighL, Segment::kThighR});
+    const double dx_back = clearance(m, d, back, {Segment::kPelvis, Segment::kChest});
+    // Solve n_pan . delta = -dz_pan, n_back . delta = -dx_back for delta in the X-Z plane.
+    Eigen::Matrix2d a;
+    a << pan.normal.x(), pan.normal.z(), back.normal.x(), back.normal.z();
+    const Eigen::Vector2d rhs(-dz_pan, -dx_back);
+    const Eigen::Vector2d delta = a.fullPivLu().solve(rhs);
+    m.posture.pelvis_position += Vec3(delta.x(), 0, delta.y());
+    place_seated(m.occupant, m.posture, d);
+  }
+  const double feet = clearance(m, d, floor, {Segment::kLegL, Segment::kLegR});
+  if (feet < -0.005)
+    c.fail("seat.floor_height", fmt::format("the feet would start {:.0f} mm below the floor: raise floor_height or "
+                                            "change occupant.position.leg_pitch / thigh_pitch", -feet * 1e3));
+}
+
+}  // namespace seatsim

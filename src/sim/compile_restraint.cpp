@@ -1,0 +1,73 @@
+// Case -> restraint system (category 3). Free lengths are fitted after the occupant settles
+// (fit_belts, called by the run), as the paper's initialisation does.
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "sim/compile_case.hpp"
+
+namespace seatsim {
+namespace {
+
+BeltEllipsoid belt_surface(const Case& c, const Model& m, std::string_view name) {
+  for (const BodySurface& s : m.occupant.surfaces)
+    if (s.name == name) return {s.offset, s.semi_axes};
+  c.fail("occupant.type", fmt::format("the occupant has no '{}' surface for the belts", name));
+}
+
+}  // namespace
+
+void compile_restraint(const Case& c, Model& m) {
+  const std::string& type = c.text("restraint.type");
+  if (type == "none") return;
+  RestraintModel& r = m.restraint;
+  r.configuration = type == "lap"                  ? RestraintConfiguration::lap
+                    : type == "lap_diagonal_left"  ? RestraintConfiguration::lap_diagonal_left
+                    : type == "lap_diagonal_right" ? RestraintConfiguration::lap_diagonal_right
+                                                   : RestraintConfiguration::lap_double_harness;
+  m.has_restraint = true;
+  r.pelvis_surface = belt_surface(c, m, "pelvis");
+  r.upper_torso_surface = belt_surface(c, m, "chest");
+  r.asis_point = default_asis_point(r.pelvis_surface);
+  static const char* keys[kBeltSectionCount] = {"restraint.anchors.A1", "restraint.anchors.A2", "restraint.anchors.A3",
+                                                "restraint.anchors.A4"};
+  const Table& t = c.table("restraint.webbing.force_strain");
+  if (t.x.size() != 3)
+    c.fail("restraint.webbing.force_strain", fmt::format("needs exactly three points, got {}", t.x.size()));
+  for (std::size_t i = 0; i < 3; ++i) {
+    m.belt_strain[i] = t.x[i];
+    m.belt_force[i] = t.y[i];
+  }
+  m.belt_rate_coefficient = c.number("restraint.webbing.rate_coefficient");
+  const double mu = c.number("restraint.webbing.friction");
+  // The buckle rests on the pelvis with the same friction as the webbing (restraint helper's
+  // finding: a frictionless buckle slides the lap belt under the lone pelvis ellipsoid).
+  r.buckle_friction = mu;
+  for (int s = 0; s < kBeltSectionCount; ++s) {
+    if (!section_active(r.configuration, s)) continue;
+    const int anchor = s;  // A1 lap left, A2 lap right, A3 shoulder (left strap), A4 right strap
+    if (!c.present(keys[anchor])) c.fail(keys[anchor], fmt::format("is required for restraint.type {}", type));
+    const auto a = c.vector(keys[anchor]);
+    m.anchors[static_cast<std::size_t>(anchor)] = Vec3(a[0], a[1], a[2]);
+    BeltSectionModel& sec = r.sections[static_cast<std::size_t>(s)];
+    sec.anchor = anchor;
+    sec.body = s < kShoulderSection ? RestraintBody::pelvis : RestraintBody::upper_torso;
+    sec.webbing.friction = mu;
+    // Belt first lies on the front of its ellipsoid, towards its anchor's side (the run then
+    // lets frictionless sections find their least-length position).
+    const BeltEllipsoid& e = sec.body == RestraintBody::pelvis ? r.pelvis_surface : r.upper_torso_surface;
+    const double side = (a[1] > 0 ? 0.3 : -0.3) * e.semi_axes.y();
+    sec.initial_contact = e.center + Vec3(e.semi_axes.x() * 0.95, side, 0.0);
+  }
+  m.belt_slack = c.number("restraint.slack");
+  m.belt_preload = c.number("restraint.preload");
+  if (m.belt_slack > 0 && m.belt_preload > 0) c.fail("restraint.preload", "give slack or preload, not both");
+  if (!c.node("restraint.webbing.force_strain").given)
+    m.assumptions.push_back({"restraint.webbing.force_strain", "2 % 2.78 kN, 4 % 5.56 kN, 8 % 11.12 kN",
+                             "data.md 5.1 [R]/[D]: polyester webbing about 8 % elongation at 11.1 kN, linear"});
+  if (!c.node("restraint.webbing.friction").given)
+    m.assumptions.push_back({"restraint.webbing.friction", "0.3", "assumption: webbing on a dummy's clothing; no measured value"});
+  for (const auto& a : restraint_assumptions()) m.assumptions.push_back({std::string(a.key), "", std::string(a.text)});
+}
+
+}  // namespace seatsim

@@ -1,0 +1,190 @@
+// One evaluation of the equations of motion, Eq. (2): A(q) qdd = B + P + R + Q, in the order
+// the paper's "Solution Procedure" describes: aircraft motion first (it moves the seat, floor and
+// anchors), then the occupant's kinematics, the external forces Q (cushions, floor, belts), and
+// the solve for the accelerations (joint resistance R, gravity P and the velocity terms B inside).
+#include "sim/step.hpp"
+
+#include "contact/contact_forces.hpp"
+#include "dynamics/forward_dynamics.hpp"
+#include "dynamics/inverse_dynamics.hpp"
+#include "dynamics/kinematics.hpp"
+#include "restraint/restraint_system.hpp"
+
+namespace seatsim {
+namespace {
+
+// 1. Aircraft (or sled) axes: position, attitude, velocities at t. While settling they rest at
+// their t = 0 attitude.
+void compute_aircraft_motion(const Model& m, SimData& d, double t) {
+  if (d.crash_active) {
+    evaluate_aircraft(m.crash, m.trajectory, t, d.aircraft);
+  } else {
+    d.aircraft = AircraftState{};
+    d.aircraft.rotation = m.crash.initial_attitude;
+  }
+  RigidMotion& f = d.frames[0];
+  f.position = d.aircraft.position;
+  f.rotation = d.aircraft.rotation;
+  f.velocity = d.aircraft.velocity;
+  f.angular_velocity = d.aircraft.angular_velocity;
+}
+
+// 2. Occupant kinematics from (q, v).
+void compute_occupant_kinematics(const Model& m, SimData& d, const SimState& y) {
+  d.occupant.q = y.head<kNq>();
+  d.occupant.v = y.tail<kNv>();
+  compute_kinematics(m.occupant, d.occupant);
+  for (int i = 0; i < kNumSegments; ++i) {
+    RigidMotion& s = d.segment_motion[static_cast<std::size_t>(i)];
+    s.position = d.occupant.position[static_cast<std::size_t>(i)];
+    s.rotation = d.occupant.rotation[static_cast<std::size_t>(i)];
+    s.velocity = d.occupant.velocity[static_cast<std::size_t>(i)];
+    s.angular_velocity = d.occupant.angular_velocity[static_cast<std::size_t>(i)];
+  }
+  // The paper applies the pan cushion force on the pelvis midway between the hip joints.
+  const auto& hl = m.occupant.joints[index(Joint::kHipL)].in_parent;
+  const auto& hr = m.occupant.joints[index(Joint::kHipR)].in_parent;
+  d.reference_points[0] = d.occupant.position[0] + d.occupant.rotation[0] * (0.5 * (hl + hr));
+}
+
+ContactInputs contact_inputs(SimData& d) {
+  ContactInputs in;
+  in.segments = d.segment_motion;
+  in.surfaces = d.surface_motion;
+  in.frames = d.frames;
+  in.reference_points = d.reference_points;
+  return in;
+}
+
+// 3. Cushions, floor and cabin (contact/).
+void compute_contact_forces(const Model& m, SimData& d, double t) {
+  compute_surface_motions(m.contact, d.segment_motion, d.surface_motion);
+  evaluate_contacts(m.contact, d.contact, t, contact_inputs(d), d.contact_wrench);
+}
+
+RestraintBodyMotion body_motion(const SimData& d, Segment s) {
+  const auto i = static_cast<std::size_t>(index(s));
+  return {d.occupant.position[i], d.occupant.rotation[i], d.occupant.velocity[i], d.occupant.angular_velocity[i]};
+}
+
+}  // namespace
+
+// Anchors move with the aircraft (the rigid seat and the airframe are one body here).
+void update_restraint_input(const Model& m, SimData& d) {
+  RestraintInput& in = d.restraint_input;
+  for (std::size_t a = 0; a < kBeltSectionCount; ++a) {
+    const Vec3 r = d.aircraft.rotation * m.anchors[a];
+    in.anchor_position[a] = d.aircraft.position + r;
+    in.anchor_velocity[a] = d.aircraft.velocity + d.aircraft.angular_velocity.cross(r);
+  }
+  in.pelvis = body_motion(d, Segment::kPelvis);
+  in.upper_torso = body_motion(d, Segment::kChest);
+}
+
+namespace {
+
+// 4. Belts (restraint/).
+void compute_belt_forces(const Model& m, SimData& d) {
+  update_restraint_input(m, d);
+  compute_restraint_forces(m.restraint, d.restraint, d.restraint_input, d.restraint_forces);
+}
+
+// While settling, a drag on every segment's velocity relative to the resting aircraft brings the
+// occupant to rest in its seat: a numerical device of the initial-position procedure, never
+// applied after t = 0. Rate 20 1/s: a 50 ms time constant, well below the settle time.
+constexpr double kSettleDrag = 20.0;  // 1/s
+
+// 5. Sum the external loads Q on each segment.
+void apply_external_loads(const Model& m, SimData& d) {
+  clear_external_wrenches(d.occupant);
+  if (!d.crash_active)
+    for (int i = 0; i < kNumSegments; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      add_wrench(d.occupant, i, -kSettleDrag * m.occupant.segments[k].mass * d.occupant.velocity[k], Vec3::Zero());
+    }
+  for (int i = 0; i < kNumSegments; ++i) {
+    const auto& w = d.contact_wrench[static_cast<std::size_t>(i)];
+    add_wrench(d.occupant, i, w.force, w.moment);
+  }
+  if (d.belts_active) {
+    add_wrench(d.occupant, index(Segment::kPelvis), d.restraint_forces.pelvis.force, d.restraint_forces.pelvis.moment);
+    add_wrench(d.occupant, index(Segment::kChest), d.restraint_forces.upper_torso.force,
+               d.restraint_forces.upper_torso.moment);
+  }
+}
+
+}  // namespace
+
+void evaluate_step(const Model& m, SimData& d, double t, const SimState& y, SimState& dydt) {
+  compute_aircraft_motion(m, d, t);
+  compute_occupant_kinematics(m, d, y);
+  compute_contact_forces(m, d, t);
+  if (d.belts_active) compute_belt_forces(m, d);
+  apply_external_loads(m, d);
+  const Vec3 gravity(0.0, 0.0, -m.crash.gravity);
+  compute_forward_dynamics(m.occupant, d.occupant, gravity);
+  VecQ qdot;
+  compute_position_derivative(m.occupant, d.occupant.q, d.occupant.v, qdot);
+  dydt.head<kNq>() = qdot;
+  dydt.tail<kNv>() = d.occupant.vdot;
+}
+
+void accept_step(const Model& m, SimData& d, double t, const SimState& y) {
+  SimState scratch;
+  evaluate_step(m, d, t, y, scratch);  // forces at the accepted state
+  commit_contacts(m.contact, d.contact, t, contact_inputs(d));
+  if (d.belts_active)
+    commit_restraint_state(m.restraint, d.restraint, d.restraint_input, d.restraint_forces, t, t - d.t_last_accept);
+  d.t_last_accept = t;
+}
+
+void SimSystem::project(SimState& y) {
+  VecQ q = y.head<kNq>();
+  normalize_positions(model.occupant, q);
+  y.head<kNq>() = q;
+}
+
+void fit_belts(Model& m, SimData& d) {
+  update_restraint_input(m, d);
+  RestraintModel& r = m.restraint;
+  const auto& pel = d.restraint_input.pelvis;
+  // Buckle: in front of the pelvis belt surface on the body's mid-plane.
+  const Vec3 buckle = pel.position + pel.rotation * (r.pelvis_surface.center + Vec3(r.pelvis_surface.semi_axes.x(), 0, 0));
+  auto fit = [&](const RestraintState& st, double trial_preload) {
+    for (int s = 0; s < kBeltSectionCount; ++s) {
+      if (!section_active(r.configuration, s)) continue;
+      BeltSectionModel& sec = r.sections[static_cast<std::size_t>(s)];
+      const double path = section_path_length(r, st, d.restraint_input, s);
+      sec.webbing.curve = webbing_curve_from_strain(m.belt_strain, m.belt_force, path, m.belt_rate_coefficient);
+      sec.webbing.free_length = trial_preload > 0 ? fit_free_length(sec.webbing.curve, path, 0.0, trial_preload)
+                                                  : fit_free_length(sec.webbing.curve, path, m.belt_slack, m.belt_preload);
+    }
+  };
+  // First let the unloaded belts slide over the body to where they lie (their contact points and
+  // buckle settle with the sections slack), then fit the free lengths to those paths.
+  // Each pass fits the sections to their current paths with a small trial preload (so that the
+  // buckle's equilibrium is defined), lets belts and buckle find their places, and refits; the
+  // last fit applies the case's slack or preload to the paths found.
+  constexpr double kTrialPreload = 20.0;  // N, small against crash loads (kN)
+  RestraintState st = make_restraint_state(r, d.restraint_input, buckle);
+  for (int pass = 0; pass < 20; ++pass) {
+    fit(st, kTrialPreload);
+    for (int i = 0; i < 5; ++i) {
+      compute_restraint_forces(r, st, d.restraint_input, d.restraint_forces);
+      commit_restraint_state(r, st, d.restraint_input, d.restraint_forces, 0.0, 1e-4);
+    }
+  }
+  fit(st, 0.0);
+  d.restraint = st;
+  compute_restraint_forces(r, d.restraint, d.restraint_input, d.restraint_forces);
+  d.belts_active = true;
+}
+
+SimState pack_state(const OccupantData& occ) {
+  SimState y;
+  y.head<kNq>() = occ.q;
+  y.tail<kNv>() = occ.v;
+  return y;
+}
+
+}  // namespace seatsim

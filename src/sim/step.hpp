@@ -1,0 +1,36 @@
+#pragma once
+// The right-hand side of the whole system: one evaluation of d/dt [q; v] at (t, y).
+#include <Eigen/Core>
+
+#include "dynamics/occupant_model.hpp"
+#include "sim/model.hpp"
+#include "sim/sim_data.hpp"
+
+namespace seatsim {
+
+inline constexpr int kStateSize = kNq + kNv;
+using SimState = Eigen::Matrix<double, kStateSize, 1>;
+
+// Table of contents of a time step (each line a call into the file that owns the mechanism).
+void evaluate_step(const Model& m, SimData& d, double t, const SimState& y, SimState& dydt);
+// After an accepted step: commit hysteresis (cushions, webbing), belt positions, contact events.
+void accept_step(const Model& m, SimData& d, double t, const SimState& y);
+
+// The integrator's view of the system (integrate/ode_system.hpp).
+struct SimSystem {
+  static constexpr int kSize = kStateSize;
+  const Model& model;
+  SimData& data;
+  void derivative(double t, const SimState& y, SimState& dydt) { evaluate_step(model, data, t, y, dydt); }
+  void project(SimState& y);
+  void accept(double t, const SimState& y) { accept_step(model, data, t, y); }
+};
+
+SimState pack_state(const OccupantData& occ);
+// Anchor positions and torso motions for the restraint module from the current kinematics.
+void update_restraint_input(const Model& m, SimData& d);
+// The paper's initialisation: with the occupant settled, fit each belt section's free length to its
+// path (minus the preload's stretch, plus the slack) and start the belt state there.
+void fit_belts(Model& m, SimData& d);
+
+}  // namespace seatsim
