@@ -62,7 +62,7 @@ seatsim_module(contact   DEPS seatsim_math)
 seatsim_module(restraint DEPS seatsim_contact seatsim_math)
 seatsim_module(seat      DEPS seatsim_math)
 seatsim_module(injury    DEPS seatsim_math nlohmann_json::nlohmann_json fmt::fmt)
-seatsim_module(report    DEPS nlohmann_json::nlohmann_json fmt::fmt)
+seatsim_module(report    DEPS seatsim_io nlohmann_json::nlohmann_json fmt::fmt)
 seatsim_module(io        DEPS seatsim_units seatsim_math yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 seatsim_module(sim       DEPS seatsim_io seatsim_crash seatsim_occupant seatsim_dynamics seatsim_integrate
                               seatsim_contact seatsim_restraint seatsim_injury seatsim_report)

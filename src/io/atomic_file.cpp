@@ -3,13 +3,18 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <stdexcept>
 
 namespace seatsim {
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
-  const std::filesystem::path tmp = path.parent_path() / fmt::format(".{}.tmp{}", path.filename().string(), ::getpid());
+  // Unique per process and call (threads of a sweep write at once), in the target's folder so the
+  // rename stays on one file system.
+  static std::atomic<unsigned> counter{0};
+  const std::filesystem::path tmp =
+      path.parent_path() / fmt::format(".{}.tmp-{}-{}", path.filename().string(), ::getpid(), counter++);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw std::runtime_error(fmt::format("{}: cannot write", tmp.string()));
   const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();

@@ -1,44 +1,17 @@
 #include "report/write_report.hpp"
 
-#include <unistd.h>
-
-#include <atomic>
 #include <fstream>
 #include <system_error>
 
 #include <fmt/format.h>
 
+#include "io/atomic_file.hpp"
 #include "report/channels_csv.hpp"
 #include "report/report_error.hpp"
 #include "report/report_html.hpp"
 #include "report/run_files.hpp"
 
 namespace seatsim {
-
-void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  // Unique per process and call, in the target's folder so that rename stays on one file system.
-  static std::atomic<unsigned> counter{0};
-  const std::filesystem::path tmp =
-      path.parent_path() / fmt::format(".{}.tmp-{}-{}", path.filename().string(), ::getpid(), counter++);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw ReportError(fmt::format("{}: cannot be created", tmp.string()));
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignore;
-      std::filesystem::remove(tmp, ignore);
-      throw ReportError(fmt::format("{}: write failed (disk full?)", tmp.string()));
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignore;
-    std::filesystem::remove(tmp, ignore);
-    throw ReportError(fmt::format("{}: cannot replace it: {}", path.string(), ec.message()));
-  }
-}
 
 ReportResult write_report(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir)) {
@@ -69,7 +42,11 @@ ReportResult write_report(const std::filesystem::path& dir) {
   }
   const std::string html = assemble_report_html(in);
   result.path = dir / "report.html";
-  write_file_atomically(result.path, html);
+  try {
+    write_file_atomic(result.path, html);  // the same atomic writer as every other output
+  } catch (const std::runtime_error& e) {
+    throw ReportError(e.what());
+  }
   result.bytes = html.size();
   return result;
 }

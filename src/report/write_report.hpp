@@ -22,8 +22,4 @@ struct ReportResult {
 // failed write; nothing is written then.
 ReportResult write_report(const std::filesystem::path& dir);
 
-// Writes `content` to `path` through a temporary file in the same folder and a rename.
-// Throws ReportError on failure and removes the temporary file.
-void write_file_atomically(const std::filesystem::path& path, std::string_view content);
-
 }  // namespace seatsim

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <limits>
+
 #include "dynamics/segment_outputs.hpp"
 
 namespace seatsim {
@@ -156,7 +158,9 @@ void append_channel_row(const Model& m, const SimData& d, double t, ChannelTable
     put(f.chest_belt_load.norm());
     const Vec3 lap = rt * (f.sections[kLapLeftSection].application_point - a.position);
     for (int k = 0; k < 3; ++k) put(lap[k]);
-    put(f.lap_belt_height_above_asis);
+    // Height of the loaded lap belt above the ASIS line; NaN (empty in plots) while no lap section
+    // carries load, when the criterion does not apply.
+    put(f.lap_belt_loaded ? f.lap_belt_height_above_asis : std::numeric_limits<double>::quiet_NaN());
     put(f.submarining ? 1.0 : 0.0);
   }
   (void)start;

@@ -340,7 +340,8 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
         pt["shoulder_right"] = peak_of(Channel::kShoulderRightTension);
       }
       s["restraint"] = {{"peak_tension_N", pt}, {"cfc", kDefaultCfc[6]},
-                        {"submarining", d.restraint.submarining.occurred}};
+                        {"submarining", d.restraint.submarining.occurred},
+                        {"lap_belt_on_pelvis", !d.restraint.submarining.occurred}};
       if (d.restraint.submarining.occurred) s["restraint"]["submarining_time_s"] = d.restraint.submarining.time;
     }
   }
