@@ -15,7 +15,7 @@ Field section(std::string key, std::string doc, std::vector<Field> children) {
   f.children = std::move(children);
   return f;
 }
-[[maybe_unused]] Field list(std::string key, std::string doc, std::vector<Field> item) {
+Field list(std::string key, std::string doc, std::vector<Field> item) {
   Field f = section(std::move(key), std::move(doc), std::move(item));
   f.kind = FieldKind::list;
   return f;
@@ -301,6 +301,36 @@ Field restraint_section() {
       });
 }
 
+
+Field cabin_section() {
+  Field pad = table("force_deflection", {dim::kLength, dim::kForce}, {"deflection", "force"},
+                    "Padding loading points 1, 2, 3 (the paper's Fig. 4); required unless record_only.");
+  Field name = text("name", std::nullopt, "Name used in contact events.");
+  name.required = true;
+  Field point = vector3("point", dim::kLength, std::nullopt, "A point of the plane (its centre when bounded), aircraft axes.");
+  point.required = true;
+  Field normal = vector3("normal", dim::kNone, std::nullopt, "Normal pointing toward the occupant, aircraft axes.");
+  normal.required = true;
+  return section(
+      "cabin", "Cockpit or cabin description (category 2): interior planes the occupant may strike.",
+      {
+          list("planes", "Cabin planes (the paper used 10; any number).",
+               {
+                   name, point, normal,
+                   vector3("u_axis", dim::kNone, std::nullopt, "In-plane axis of the bounding rectangle (with size)."),
+                   section("size", "Bounding rectangle; absent: the plane is unbounded.",
+                           {
+                               positive(quantity("u", dim::kLength, std::nullopt, "Extent along u_axis.")),
+                               positive(quantity("v", dim::kLength, std::nullopt, "Extent along normal x u_axis.")),
+                           }),
+                   boolean("record_only", false, "Record contacts without force, as the paper's cabin planes."),
+                   pad,
+                   bounded(quantity("rate_coefficient", dim::kInverseVelocity, "0 s/m", "C of Eq. (3)."), 0.0, {}),
+                   bounded(quantity("friction", dim::kNone, "0.3", "Coulomb friction coefficient."), 0.0, 5.0),
+               }),
+      });
+}
+
 Field build_schema() {
   Field root = section("", "A seatsim case file.",
                        {
@@ -312,6 +342,7 @@ Field build_schema() {
                            seat_section(),
                            cushions_section(),
                            restraint_section(),
+                           cabin_section(),
                        });
   return root;
 }

@@ -65,6 +65,49 @@ double clearance(const Model& m, const OccupantData& d, const Plane& plane, std:
   return lowest;
 }
 
+// Cabin planes (category 2): padded planes with their own curve, or record-only as in the paper.
+void compile_cabin(const Case& c, Model& m) {
+  const CaseNode& planes = c.node("cabin.planes");
+  ContactModel& cm = m.contact;
+  for (std::size_t k = 0; k < planes.children.size(); ++k) {
+    const std::string base = fmt::format("cabin.planes[{}]", k);
+    const auto pt = c.vector(base + ".point");
+    const auto nv = c.vector(base + ".normal");
+    const Vec3 normal(nv[0], nv[1], nv[2]);
+    if (normal.norm() < 1e-9) c.fail(base + ".normal", "must not be zero");
+    Plane p;
+    p.point = Vec3(pt[0], pt[1], pt[2]);
+    p.normal = normal.normalized();
+    const bool sized = c.present(base + ".size.u") || c.present(base + ".size.v");
+    if (sized) {
+      if (!c.present(base + ".size.u") || !c.present(base + ".size.v")) c.fail(base + ".size", "give both u and v");
+      if (!c.present(base + ".u_axis")) c.fail(base + ".u_axis", "is required with size");
+      const auto u = c.vector(base + ".u_axis");
+      Vec3 uu(u[0], u[1], u[2]);
+      uu -= uu.dot(p.normal) * p.normal;  // keep it in the plane
+      if (uu.norm() < 1e-9) c.fail(base + ".u_axis", "must not be parallel to the normal");
+      p = rectangle(p.point, p.normal, uu, 0.5 * c.number(base + ".size.u"), 0.5 * c.number(base + ".size.v"));
+    }
+    const int plane = add_plane(cm, c.text(base + ".name"), p);
+    m.cabin_planes.push_back(plane);
+    if (c.flag(base + ".record_only")) {
+      add_record_only_pairs(cm, plane);
+      continue;
+    }
+    if (!c.present(base + ".force_deflection"))
+      c.fail(planes.children[k], "a padded cabin plane needs force_deflection (or record_only: true)");
+    const ForceDeflectionCurve curve = compile_curve(c, base);
+    for (int i = 0; i < static_cast<int>(cm.surfaces.size()); ++i) {
+      ContactPair pair;
+      pair.surface = i;
+      pair.plane = plane;
+      pair.curve = curve;
+      pair.friction.coefficient = c.number(base + ".friction");
+      add_pair(cm, pair);
+    }
+  }
+}
+
 }  // namespace
 
 void compile_occupant_and_seat(const Case& c, Model& m) {
@@ -150,6 +193,7 @@ void compile_occupant_and_seat(const Case& c, Model& m) {
   }
   m.assumptions.push_back({"injury.head_strike_speed", "1 m/s",
                            "assumption: a head contact is a strike (HIC over its interval) when it begins at 1 m/s or more"});
+  compile_cabin(c, m);
   for (std::string_view a : contact_assumptions()) m.assumptions.push_back({"contact", "", std::string(a)});
   try {
     check_contact_model(cm);
@@ -172,6 +216,21 @@ void compile_occupant_and_seat(const Case& c, Model& m) {
     const Eigen::Vector2d delta = a.fullPivLu().solve(rhs);
     m.posture.pelvis_position += Vec3(delta.x(), 0, delta.y());
     place_seated(m.occupant, m.posture, d);
+  }
+  // No body surface may start inside a cabin plane (it would be expelled with a huge force).
+  for (std::size_t k = 0; k < m.cabin_planes.size(); ++k) {
+    const ContactPlane& cp = m.contact.planes[static_cast<std::size_t>(m.cabin_planes[k])];
+    for (const BodySurface& b : m.occupant.surfaces) {
+      const auto i = static_cast<std::size_t>(b.segment);
+      RigidMotion body;
+      body.position = d.position[i] + d.rotation[i] * b.offset;
+      body.rotation = d.rotation[i] * b.orientation.toRotationMatrix();
+      const PlanePenetration pen = compute_plane_penetration(to_shape(b), body, cp.plane, RigidMotion{});
+      if (pen.depth > 1e-3 && pen.inside_bounds)
+        c.fail(fmt::format("cabin.planes[{}].point", k),
+               fmt::format("the occupant's {} starts {:.0f} mm inside cabin plane '{}'; move the plane", b.name,
+                           pen.depth * 1e3, cp.name));
+    }
   }
   const double feet = clearance(m, d, floor, {Segment::kLegL, Segment::kLegR});
   if (feet < -0.005)

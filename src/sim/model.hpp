@@ -54,6 +54,7 @@ struct Model {
   double settle_time = 0.2;       // s
   RigidSeat seat;
   ContactModel contact;
+  std::vector<int> cabin_planes;  // indices in ContactModel::planes
   // ---- restraint --------------------------------------------------------------------------
   bool has_restraint = false;
   RestraintModel restraint;

@@ -10,6 +10,7 @@
 #include "injury/compute_injury.hpp"
 #include "injury/j211_filter.hpp"
 #include "integrate/integrate.hpp"
+#include "math/rotation.hpp"
 #include "io/atomic_file.hpp"
 #include "report/write_report.hpp"
 #include "sim/record.hpp"
@@ -84,6 +85,7 @@ json model_json(const Model& m) {
   const Plane& fl = planes[static_cast<std::size_t>(m.seat.floor_plane)].plane;
   j["floor"] = {{"point_m", vec_json(fl.point)}, {"normal", vec_json(fl.normal)}};
   j["cabin_planes"] = json::array();
+  for (int p : m.cabin_planes) j["cabin_planes"].push_back(plane_json(planes[static_cast<std::size_t>(p)].name, planes[static_cast<std::size_t>(p)].plane));
   if (m.has_restraint) {
     static const char* names[kBeltSectionCount] = {"A1", "A2", "A3", "A4"};
     json anchors = json::object();
@@ -241,6 +243,17 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   d.occupant.q = y.head<kNq>();
   set_uniform_velocity(d.occupant, m.crash.initial_attitude * m.crash.initial_velocity);
   compute_kinematics(m.occupant, d.occupant);
+  // The position found (paper Fig. 9 quantities): segment mass centres and pitch angles relative
+  // to the aircraft at t = 0.
+  json initial = json::object();
+  for (int s = 0; s < kNumSegments; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    const Mat3 rel = m.crash.initial_attitude.transpose() * d.occupant.rotation[i];
+    const EulerAngles e = euler_from_matrix(rel);
+    initial[std::string(kSegmentLayout[i].name)] = {
+        {"position_m", vec_json(m.crash.initial_attitude.transpose() * d.occupant.position[i])},
+        {"pitch_deg", e.pitch * 180.0 / kPi + 0.0}};
+  }
   y = pack_state(d.occupant);
   if (m.has_restraint) {
     d.crash_active = false;  // the aircraft's t = 0 pose
@@ -290,6 +303,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
                  {"rhs_evaluations", result.rhs_evaluations},
                  {"rejected_steps", result.rejected_steps}};
   if (!settle_json.is_null()) s["settling"] = settle_json;
+  s["initial_position"] = initial;
   s["crash"] = {{"pulse_shape", to_string(m.crash.pulse.shape)},
                 {"pulse_peak_g", m.crash.pulse.peak / kStandardGravity},
                 {"pulse_duration_s", m.crash.pulse.duration},
