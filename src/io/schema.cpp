@@ -343,6 +343,12 @@ Field build_schema() {
                            cushions_section(),
                            restraint_section(),
                            cabin_section(),
+                           section("injury", "Injury criteria options (the paper's output block 10).",
+                                   {
+                                       positive(quantity("si_until", dim::kTime, std::nullopt,
+                                                         "Integrate the Severity Index up to this time (the paper "
+                                                         "reported it at 0.15 s); absent: the whole run.")),
+                                   }),
                        });
   return root;
 }

@@ -1,5 +1,6 @@
 #pragma once
 // The whole run's Model: what does not change during a run, compiled once from the case.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,7 @@ struct Model {
   double belt_slack = 0.0, belt_preload = 0.0;    // m, N (fitted after settling)
   std::array<double, 3> belt_strain{}, belt_force{};  // webbing loading points (-, N)
   double belt_rate_coefficient = 0.0;                 // s/m
+  std::optional<double> si_until;  // s, Severity Index integration end (injury.si_until)
   std::vector<Assumption> assumptions;
 };
 

@@ -323,6 +323,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
                     {"note", "SAE J211-1 filtered, segment axes, SAE J211 signs, accelerometer reading (gravity included)"}};
     s["peaks"] = peaks;
     InjuryOptions io;
+    io.si_until_s = m.si_until;
     // Head strikes: contact events of the head surface that begin with a normal approach speed of
     // at least 1 m/s (assumption: slower contacts, such as a head resting on the seat back, are
     // not impacts); HIC is also computed over their intervals.

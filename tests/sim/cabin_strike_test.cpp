@@ -61,3 +61,22 @@ TEST(CabinStrike, OccupantStartingInsideAPlaneIsABadCase) {
 
 }  // namespace
 }  // namespace seatsim
+
+namespace seatsim {
+namespace {
+
+// injury.si_until (the paper reported SI at 0.15 s): the Gadd integral of a non-negative signal
+// can only grow with its upper limit, and stops at the given time.
+TEST(InjuryOptions, SeverityIndexUntilAGivenTime) {
+  std::string text = kCase;
+  const RunOutput full = run_simulation(compile_model(parse_case(text, "strike.yaml")));
+  text += "injury: {si_until: 0.09 s}\n";
+  const RunOutput part = run_simulation(compile_model(parse_case(text, "strike.yaml")));
+  ASSERT_EQ(part.status, RunStatus::completed);
+  const double a = part.summary["injury"]["si_head"].get<double>(), b = full.summary["injury"]["si_head"].get<double>();
+  EXPECT_GT(a, 0.0);
+  EXPECT_LT(a, b);  // the strike at about 0.1 s is excluded
+}
+
+}  // namespace
+}  // namespace seatsim
