@@ -1,5 +1,7 @@
 #include "sim/compile_case.hpp"
 
+#include "math/rotation.hpp"
+
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -8,13 +10,6 @@
 
 namespace seatsim {
 namespace {
-
-Mat3 rotation_from_euler(double yaw, double pitch, double roll) {
-  // The paper's sequence (Fig. 2): psi about Z, theta about y', phi about x''.
-  return (Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
-          Eigen::AngleAxisd(roll, Vec3::UnitX()))
-      .toRotationMatrix();
-}
 
 std::optional<double> opt(const Case& c, const std::string& path) {
   if (!c.present(path)) return std::nullopt;
@@ -83,8 +78,9 @@ CrashModel compile_crash(const Case& c) {
     if (c.present(lin[i])) m.linear_tables[i] = c.table(lin[i]);
     if (c.present(ang[i])) m.angular_tables[i] = c.table(ang[i]);
   }
-  m.initial_attitude = rotation_from_euler(c.number("crash.initial_attitude.yaw"), c.number("crash.initial_attitude.pitch"),
-                                           c.number("crash.initial_attitude.roll"));
+  // The paper's sequence (Fig. 2): psi about Z, theta about y', phi about x''.
+  m.initial_attitude = matrix_from_euler({c.number("crash.initial_attitude.yaw"), c.number("crash.initial_attitude.pitch"),
+                                          c.number("crash.initial_attitude.roll")});
   m.initial_angular_velocity = Vec3(c.number("crash.initial_rates.roll"), c.number("crash.initial_rates.pitch"),
                                     c.number("crash.initial_rates.yaw"));
   if (c.present("crash.initial_velocity")) {

@@ -130,8 +130,10 @@ void evaluate_step(const Model& m, SimData& d, double t, const SimState& y, SimS
 }
 
 void accept_step(const Model& m, SimData& d, double t, const SimState& y) {
+  // The integrator's last evaluation may be a rejected trial or the unprojected state: evaluate
+  // the forces again at the accepted, projected state before committing hysteresis and belts.
   SimState scratch;
-  evaluate_step(m, d, t, y, scratch);  // forces at the accepted state
+  evaluate_step(m, d, t, y, scratch);
   commit_contacts(m.contact, d.contact, t, contact_inputs(d));
   if (d.belts_active)
     commit_restraint_state(m.restraint, d.restraint, d.restraint_input, d.restraint_forces, t, t - d.t_last_accept);
