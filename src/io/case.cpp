@@ -297,14 +297,6 @@ struct Parser {
   }
 };
 
-const CaseNode* find_child(const CaseNode& n, std::string_view key) {
-  for (const auto& c : n.children)
-    if (c.field && c.field->key == key && c.path.size() >= key.size() &&
-        std::string_view(c.path).substr(c.path.size() - key.size()) == key)
-      return &c;
-  return nullptr;
-}
-
 std::string format_number(double v) { return fmt::format("{}", v); }
 
 void emit(const CaseNode& n, int indent, std::ostringstream& os);
@@ -423,7 +415,6 @@ Case parse_case(const std::string& text, const std::string& label) {
   c.root.field = &case_schema();
   c.root.present = c.root.given = true;
   parser.parse_section(doc, case_schema(), c.root);
-  (void)find_child;
   return c;
 }
 

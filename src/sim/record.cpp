@@ -87,7 +87,6 @@ std::vector<std::string> channel_names(const Model& m) {
 
 void append_channel_row(const Model& m, const SimData& d, double t, ChannelTable& table) {
   auto& v = table.values;
-  const std::size_t start = v.size();
   auto put = [&](double x) { v.push_back(x + 0.0); };  // + 0.0: no "-0" in the CSV
   const auto& o = m.sim.outputs;
   const AircraftState& a = d.aircraft;
@@ -163,7 +162,6 @@ void append_channel_row(const Model& m, const SimData& d, double t, ChannelTable
     put(f.lap_belt_loaded ? f.lap_belt_height_above_asis : std::numeric_limits<double>::quiet_NaN());
     put(f.submarining ? 1.0 : 0.0);
   }
-  (void)start;
 }
 
 void prepare_injury_record(const Model& m, std::size_t n, ChannelSet& rec) {
