@@ -35,6 +35,31 @@ double path_length(const BeltEllipsoid& e, const RestraintBodyMotion& body, cons
   return wrap_belt_toward(e, body, p, q, turned_side(f.axis, f.side, phi)).length;
 }
 
+// Height (segment z) of the application point of the path turned by phi.
+double application_height(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p, const Vec3& q,
+                          const PlaneFamily& f, double phi) {
+  const BeltPath path = wrap_belt_toward(e, body, p, q, turned_side(f.axis, f.side, phi));
+  if (!path.wrapped) return -1e300;
+  return (body.rotation.transpose() * (path.application_point - body.position)).z();
+}
+
+// The slide from 0 to phi stopped where the application point would go below min_z: unchanged
+// when the limit is not crossed, 0 when the belt already lies below it and would go lower.
+double limit_slide(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p, const Vec3& q,
+                   const PlaneFamily& f, double phi, double min_z) {
+  if (!(min_z > -1e299) || phi == 0.0) return phi;
+  const double z1 = application_height(e, body, p, q, f, phi);
+  if (z1 >= min_z) return phi;
+  const double z0 = application_height(e, body, p, q, f, 0.0);
+  if (z0 <= min_z) return z1 > z0 ? phi : 0.0;
+  double a = 0.0, b = phi;  // z(a) > min_z > z(b)
+  for (int it = 0; it < 40; ++it) {
+    const double m = 0.5 * (a + b);
+    if (application_height(e, body, p, q, f, m) > min_z) a = m; else b = m;
+  }
+  return a;
+}
+
 }  // namespace
 
 void belt_surface_load(const BeltEllipsoid& e, const RestraintBodyMotion& body, const BeltPath& path, double t_p,
@@ -51,7 +76,7 @@ void belt_surface_load(const BeltEllipsoid& e, const RestraintBodyMotion& body, 
 }
 
 BeltSlideResult slide_belt_frictionless(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p,
-                                        const Vec3& q, const Vec3& contact) {
+                                        const Vec3& q, const Vec3& contact, double min_z) {
   BeltSlideResult out;
   out.contact = contact;
   const PlaneFamily f = plane_family(p, q, contact);
@@ -80,6 +105,7 @@ BeltSlideResult slide_belt_frictionless(const BeltEllipsoid& e, const RestraintB
     l0 = trial;
     if (std::abs(step) < 1e-9) break;
   }
+  phi = limit_slide(e, body, p, q, f, phi, min_z);
   const BeltPath path = wrap_belt_toward(e, body, p, q, turned_side(f.axis, f.side, phi));
   if (!path.wrapped) return out;
   out.contact = path.application_point;
@@ -89,8 +115,8 @@ BeltSlideResult slide_belt_frictionless(const BeltEllipsoid& e, const RestraintB
 }
 
 BeltSlideResult slide_belt(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p, const Vec3& q,
-                           const Vec3& contact, double friction, double t_p, double t_q) {
-  if (friction <= 0.0) return slide_belt_frictionless(e, body, p, q, contact);
+                           const Vec3& contact, double friction, double t_p, double t_q, double min_z) {
+  if (friction <= 0.0) return slide_belt_frictionless(e, body, p, q, contact, min_z);
   BeltSlideResult out;
   out.contact = contact;
   const PlaneFamily f = plane_family(p, q, contact);
@@ -110,7 +136,7 @@ BeltSlideResult slide_belt(const BeltEllipsoid& e, const RestraintBodyMotion& bo
     return out;
   }
   // Slide towards the least-length plane and stop where friction holds the belt again.
-  const BeltSlideResult free = slide_belt_frictionless(e, body, p, q, contact);
+  const BeltSlideResult free = slide_belt_frictionless(e, body, p, q, contact, min_z);
   double a = 0.0, b = free.angle;
   if (excess(b) > 0.0) {
     out = free;

@@ -20,11 +20,13 @@ struct BeltSlideResult {
 // Plane of least path length, searched from the plane through `contact` (Newton on dL/dphi by
 // central differences, at most 40 iterations). Commit-time only.
 BeltSlideResult slide_belt_frictionless(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p,
-                                        const Vec3& q, const Vec3& contact);
+                                        const Vec3& q, const Vec3& contact, double min_z = -1e300);
 
 // Friction-limited slide for side tensions t_p (towards P) and t_q (towards Q), N.
+// min_z (segment frame, m): the belt's application point may not slide below this height on the
+// body; a slide that would cross it stops on it (the lap belt resting on the thighs).
 BeltSlideResult slide_belt(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p, const Vec3& q,
-                           const Vec3& contact, double friction, double t_p, double t_q);
+                           const Vec3& contact, double friction, double t_p, double t_q, double min_z = -1e300);
 
 // Tangential and normal parts of the resultant t_p dir_p + t_q dir_q on the body at the
 // application point of `path` (N); the normal part is positive when pressing in.

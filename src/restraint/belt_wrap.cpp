@@ -136,8 +136,14 @@ BeltPath wrap_belt_toward(const BeltEllipsoid& e, const RestraintBodyMotion& bod
   const Mat3& r = body.rotation;
   const Vec3 center = ellipsoid_center_world(e, body);
   const Vec3& a = e.semi_axes;
-  const Vec3 ps = (r.transpose() * (p - center)).cwiseQuotient(a);
-  const Vec3 qs = (r.transpose() * (q - center)).cwiseQuotient(a);
+  Vec3 ps = (r.transpose() * (p - center)).cwiseQuotient(a);
+  Vec3 qs = (r.transpose() * (q - center)).cwiseQuotient(a);
+  // An end inside the body (a buckle pressed into the pelvis, a guide on the surface) is taken
+  // on the surface: the belt then leaves it tangentially and the path stays continuous as the end
+  // crosses the surface (a radial lift-off would turn the belt direction abruptly).
+  const double nps = ps.norm(), nqs = qs.norm();
+  if (nps < 1.0 && nps > 0.0) ps /= nps;
+  if (nqs < 1.0 && nqs > 0.0) qs /= nqs;
   const Vec3 sides = (r.transpose() * side).cwiseQuotient(a);
   const Vec3 ea = (qs - ps).normalized();
   Vec3 ev = sides - sides.dot(ea) * ea;

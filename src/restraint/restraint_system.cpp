@@ -12,7 +12,19 @@
 namespace seatsim {
 namespace {
 
-constexpr std::array<RestraintAssumption, 7> kAssumptions{{
+constexpr std::array<RestraintAssumption, 10> kAssumptions{{
+    {"restraint.buckle_on_pelvis",
+     "with buckle friction > 0 the latch plate rests on the pelvis from the fit on: it moves with the pelvis within "
+     "a step and slides over the surface at accepted steps when the tangential pull exceeds mu N (always when the "
+     "pull points outward); it does not lift off"},
+    {"restraint.shoulder_guide",
+     "a shoulder strap passes a frictionless guide point fixed on the upper torso at mid-clavicle (on the chest "
+     "ellipsoid, 60 % of its half-width out from the mid-plane, 76 % of its half-height up): the clavicle and neck "
+     "hold a real strap there; roll-out over the shoulder is not represented"},
+    {"restraint.lap_belt_floor",
+     "the lap belt's application point cannot slide below the top of the thighs at the hip joints (hip joint height "
+     "+ thigh semi-axis, pelvis axes): the femurs stop a real lap belt from sliding down; upward sliding "
+     "(submarining) is free"},
     {"restraint.belt_path_planar",
      "belt path on a torso ellipsoid taken in the plane through its two ends and its contact point "
      "(tangent-arc-tangent), not a geodesic; the plane turns about the ends' line to slide (docs/restraint.md §2)"},
@@ -41,6 +53,11 @@ const BeltEllipsoid& surface_of(const RestraintModel& m, RestraintBody b) {
 }
 const RestraintBodyMotion& motion_of(const RestraintInput& in, RestraintBody b) {
   return b == RestraintBody::pelvis ? in.pelvis : in.upper_torso;
+}
+
+// Where the wrapped part of a section starts: its shoulder guide, or its anchor.
+Vec3 section_start(const BeltSectionModel& sm, const RestraintBodyMotion& body, const Vec3& anchor) {
+  return sm.guided ? Vec3(body.position + body.rotation * sm.guide) : anchor;
 }
 
 // Tensions of a section for given path lengths, with capstan slip along the belt and the reel.
@@ -109,16 +126,28 @@ void compute_section_forces(const BeltSectionModel& m, const BeltSectionState& s
                       const RestraintBodyMotion& body, const Vec3& p, const Vec3& vp, const Vec3& q, const Vec3& vq,
                             BeltSectionForces& out, double* stiffness, double* straight_q) {
   const Vec3 contact = body.position + body.rotation * s.contact;
-  const BeltPath path = wrap_belt(surface, body, p, q, contact);
+  // A guided strap wraps from its guide G; the straight piece anchor -> G is added to the anchor
+  // side (same tension: the guide is a frictionless slip ring).
+  const Vec3 g = m.guided ? Vec3(body.position + body.rotation * m.guide) : p;
+  const Vec3 vg = m.guided ? body_point_velocity(body, g) : vp;
+  const double lag = m.guided ? (p - g).norm() : 0.0;
+  const Vec3 e_ga = lag > 0.0 ? Vec3((p - g) / lag) : Vec3::Zero();
+  BeltPath path = wrap_belt(surface, body, g, q, contact);
   // dL/dt of the taut path: only the ends' motion relative to the body at the lift-off points
   // counts (envelope theorem for the wrap over a rigid body).
   double rate1, rate2;
   if (path.wrapped) {
-    rate1 = path.dir_p.dot(vp - body_point_velocity(body, path.lift_p));
+    rate1 = path.dir_p.dot(vg - body_point_velocity(body, path.lift_p));
     rate2 = path.dir_q.dot(vq - body_point_velocity(body, path.lift_q));
   } else {
-    rate1 = 0.5 * path.dir_q.dot(vq - vp);
+    rate1 = 0.5 * path.dir_q.dot(vq - vg);
     rate2 = rate1;
+  }
+  if (m.guided) {
+    rate1 += e_ga.dot(vp - vg);
+    path.length += lag;
+    path.length_p += lag;
+    path.straight_p += lag;
   }
   const double rate = rate1 + rate2;
   const SectionSolver solver(m, s, path, rate1, rate2, rate);
@@ -160,7 +189,10 @@ void compute_section_forces(const BeltSectionModel& m, const BeltSectionState& s
   out.deflection_buckle = t.d2;
   out.split = t.split;
   out.wrap_angle = path.wrapped ? path.wrap_angle : 0.0;
-  out.anchor_force = -t.t1 * path.dir_p;
+  out.anchor_force = m.guided ? Vec3(-t.t1 * e_ga) : Vec3(-t.t1 * path.dir_p);
+  // At the guide the strap pulls the body toward the anchor and along its continuation.
+  out.guide_point = g;
+  out.guide_force = m.guided ? Vec3(t.t1 * (e_ga - path.dir_p)) : Vec3::Zero();
   out.buckle_force = -t.t2 * path.dir_q;
   out.lift_anchor = path.lift_p;
   out.lift_buckle = path.lift_q;
@@ -226,7 +258,9 @@ double section_path_length(const RestraintModel& m, const RestraintState& s, con
   const BeltSectionModel& sm = m.sections[i];
   const RestraintBodyMotion& body = motion_of(in, sm.body);
   const Vec3 contact = body.position + body.rotation * s.sections[i].contact;
-  return wrap_belt(surface_of(m, sm.body), body, in.anchor_position[sm.anchor], s.buckle_position, contact).length;
+  const Vec3& a = in.anchor_position[sm.anchor];
+  const Vec3 p = section_start(sm, body, a);
+  return wrap_belt(surface_of(m, sm.body), body, p, s.buckle_position, contact).length + (a - p).norm();
 }
 
 RestraintState make_restraint_state(const RestraintModel& m, const RestraintInput& in, const Vec3& buckle) {
@@ -237,12 +271,15 @@ RestraintState make_restraint_state(const RestraintModel& m, const RestraintInpu
     const BeltSectionModel& sm = m.sections[i];
     const BeltEllipsoid& e = surface_of(m, sm.body);
     const RestraintBodyMotion& body = motion_of(in, sm.body);
-    const Vec3& p = in.anchor_position[sm.anchor];
+    const Vec3 p = section_start(sm, body, in.anchor_position[sm.anchor]);
     Vec3 contact = body.position + body.rotation * sm.initial_contact;
-    if (sm.webbing.friction <= 0.0) contact = slide_belt_frictionless(e, body, p, buckle, contact).contact;
+    if (sm.webbing.friction <= 0.0)
+      contact = slide_belt_frictionless(e, body, p, buckle, contact, sm.min_contact_z).contact;
     s.sections[i].contact = body.rotation.transpose() * (contact - body.position);
     const BeltPath path = wrap_belt(e, body, p, buckle, contact);
-    s.sections[i].split = path.length > 0.0 ? sm.webbing.free_length * path.length_p / path.length : 0.0;
+    const double lag = (in.anchor_position[sm.anchor] - p).norm();  // anchor -> guide (0 unguided)
+    s.sections[i].split =
+        path.length > 0.0 ? sm.webbing.free_length * (path.length_p + lag) / (path.length + lag) : 0.0;
   }
   return s;
 }
@@ -339,14 +376,14 @@ void compute_restraint_forces(const RestraintModel& m, const RestraintState& s, 
     // Buckle held on the pelvis by friction: it moves with the pelvis and the pelvis takes the
     // sections' pull, as long as the pull presses it on (N > 0). The slip check is at commit.
     b = in.pelvis.position + in.pelvis.rotation * s.buckle_on_pelvis_at;
+    // It is not lifted off within a step even when the pull points outward: the latch plate lies
+    // between lap halves wrapped round the pelvis (assumption restraint.buckle_on_pelvis); the
+    // commit then lets it slide over the surface.
     const Vec3 pull = sum_section_pulls(m, s, in, b, out.sections, nullptr, nullptr);
-    const Vec3 n = ellipsoid_normal(m.pelvis_surface, in.pelvis, b);
-    if (pull.dot(n) < 0.0) {
-      out.buckle_stuck = true;
-      out.buckle_converged = true;
-      out.buckle_iterations = 1;
-      contact.force = -pull;
-    }
+    out.buckle_stuck = true;
+    out.buckle_converged = true;
+    out.buckle_iterations = 1;
+    contact.force = -pull;
   }
   if (!out.buckle_stuck)
     contact = solve_free_buckle(m, s, in, b, out.sections, &out.buckle_iterations, &out.buckle_converged);
@@ -363,10 +400,16 @@ void compute_restraint_forces(const RestraintModel& m, const RestraintState& s, 
   out.lap_belt_height_above_asis = -1e9;
   for (int i = 0; i < kBeltSectionCount; ++i) {
     const BeltSectionForces& f = out.sections[i];
-    if (!f.active || !f.in_contact) continue;
+    if (!f.active) continue;
     const RestraintBody body = m.sections[i].body;
     const RestraintBodyMotion& mo = motion_of(in, body);
     SegmentWrench& w = body == RestraintBody::pelvis ? out.pelvis : out.upper_torso;
+    if (m.sections[i].guided) {
+      w.force += f.guide_force;
+      w.moment += (f.guide_point - mo.position).cross(f.guide_force);
+      (body == RestraintBody::pelvis ? out.pelvis_belt_load : out.chest_belt_load) += f.guide_force;
+    }
+    if (!f.in_contact) continue;
     w.force += f.body_force;
     w.moment += (f.application_point - mo.position).cross(f.body_force);
     (body == RestraintBody::pelvis ? out.pelvis_belt_load : out.chest_belt_load) += f.body_force;
@@ -412,6 +455,7 @@ void commit_buckle(const RestraintModel& m, RestraintState& s, const RestraintIn
   RestraintState free_state = s;
   free_state.buckle_on_pelvis = false;
   solve_free_buckle(m, free_state, in, bf, scratch, &iterations, &converged);
+  if (!converged) return;  // no reliable place to slide to: it stays this step
   bf = project_on_pelvis(m, in, bf);
   auto excess = [&](double t) {
     const Vec3 x = project_on_pelvis(m, in, b0 + t * (bf - b0));
@@ -451,12 +495,14 @@ void commit_restraint_state(const RestraintModel& m, RestraintState& s, const Re
       }
     }
     // Belt sliding over the body (frictionless: to least length; else friction-limited).
-    if (sf.tension_anchor + sf.tension_buckle > 0.0) {
+    // A guided strap keeps its plane in the body (the guide and the contact point hold it).
+    if (!sm.guided && sf.tension_anchor + sf.tension_buckle > 0.0) {
       const BeltEllipsoid& e = surface_of(m, sm.body);
       const RestraintBodyMotion& body = motion_of(in, sm.body);
       const Vec3 contact = body.position + body.rotation * ss.contact;
-      const BeltSlideResult r = slide_belt(e, body, in.anchor_position[sm.anchor], f.buckle_position, contact,
-                                           sm.webbing.friction, sf.tension_anchor, sf.tension_buckle);
+      const BeltSlideResult r =
+          slide_belt(e, body, section_start(sm, body, in.anchor_position[sm.anchor]), f.buckle_position, contact,
+                     sm.webbing.friction, sf.tension_anchor, sf.tension_buckle, sm.min_contact_z);
       ss.contact = body.rotation.transpose() * (r.contact - body.position);
     }
   }

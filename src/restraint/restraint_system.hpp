@@ -38,6 +38,15 @@ struct BeltSectionModel {
   RestraintBody body = RestraintBody::pelvis;  // ellipsoid the section wraps
   Vec3 initial_contact = Vec3::Zero();      // segment frame, m: where the belt first lies on the body
   InertiaReelModel reel;                    // optional inertia reel at the anchor (shoulder straps)
+  // Shoulder guide: the strap runs from its anchor straight to this point fixed on the body (the
+  // top of the shoulder, between neck and acromion, where the clavicle holds it), then wraps the
+  // ellipsoid to the buckle. It passes the guide like a frictionless slip ring. Without it a
+  // strap on a lone chest ellipsoid slides off over the top as the torso flexes forward.
+  bool guided = false;
+  Vec3 guide = Vec3::Zero();                // segment frame, m (just outside the ellipsoid)
+  // Lowest height (segment z, m) the belt's application point may slide to: the top of the thighs
+  // for a lap belt, which a real lap belt cannot pass downward. -inf: no limit.
+  double min_contact_z = -1e300;
 };
 
 struct RestraintModel {
@@ -116,6 +125,8 @@ struct BeltSectionForces {
   Vec3 buckle_force = Vec3::Zero();       // N, world, on the buckle
   Vec3 lift_anchor = Vec3::Zero();        // world, where the belt leaves the body toward the anchor
   Vec3 lift_buckle = Vec3::Zero();        // world, toward the buckle
+  Vec3 guide_force = Vec3::Zero();        // N, world: load on the body at the shoulder guide (guided only)
+  Vec3 guide_point = Vec3::Zero();        // world, m
 };
 
 struct RestraintForces {

@@ -31,6 +31,11 @@ void compile_restraint(const Case& c, Model& m) {
   r.asis_point = default_asis_point(r.pelvis_surface);
   static const char* keys[kBeltSectionCount] = {"restraint.anchors.A1", "restraint.anchors.A2", "restraint.anchors.A3",
                                                 "restraint.anchors.A4"};
+  // Top of the thighs at the hip joints, pelvis axes: hip joint height + thigh vertical semi-axis.
+  double lap_floor_z = -1e300;
+  for (const BodySurface& sf : m.occupant.surfaces)
+    if (sf.name == "thigh_l")
+      lap_floor_z = m.occupant.joints[index(Joint::kHipL)].in_parent.z() + sf.semi_axes.z();
   const Table& t = c.table("restraint.webbing.force_strain");
   if (t.x.size() != 3)
     c.fail("restraint.webbing.force_strain", fmt::format("needs exactly three points, got {}", t.x.size()));
@@ -58,6 +63,19 @@ void compile_restraint(const Case& c, Model& m) {
     const BeltEllipsoid& e = sec.body == RestraintBody::pelvis ? r.pelvis_surface : r.upper_torso_surface;
     const double side = (a[1] > 0 ? 0.3 : -0.3) * e.semi_axes.y();
     sec.initial_contact = e.center + Vec3(e.semi_axes.x() * 0.95, side, 0.0);
+    if (sec.body == RestraintBody::upper_torso) {
+      // Shoulder guide at mid-clavicle on the strap's side (assumption restraint.shoulder_guide):
+      // the point of the chest ellipsoid at (0.25, +-0.60, 0.76) in its unit-sphere image, 1 %
+      // outside so the wrap starts tangentially.
+      const double gy = (s == kShoulderRightSection || type == "lap_diagonal_right") ? -0.60 : 0.60;
+      const Vec3 u = Vec3(0.25, gy, 0.76).normalized() * 1.01;
+      sec.guided = true;
+      sec.guide = e.center + u.cwiseProduct(e.semi_axes);
+      sec.initial_contact = e.center + Vec3(e.semi_axes.x() * 0.95, 0.0, 0.0);
+    } else {
+      // Lap belt floor (assumption restraint.lap_belt_floor): the thighs' top at the hip joints.
+      sec.min_contact_z = lap_floor_z;
+    }
   }
   m.belt_slack = c.number("restraint.slack");
   m.belt_preload = c.number("restraint.preload");

@@ -169,6 +169,11 @@ void fit_belts(Model& m, SimData& d) {
   // last fit applies the case's slack or preload to the paths found.
   constexpr double kTrialPreload = 20.0;  // N, small against crash loads (kN)
   RestraintState st = make_restraint_state(r, d.restraint_input, buckle);
+  if (r.buckle_friction > 0.0) {
+    // The latch plate starts resting on the pelvis; friction then holds it or lets it slide.
+    st.buckle_on_pelvis = true;
+    st.buckle_on_pelvis_at = pel.rotation.transpose() * (buckle - pel.position);
+  }
   for (int pass = 0; pass < 20; ++pass) {
     fit(st, kTrialPreload);
     for (int i = 0; i < 5; ++i) {

@@ -211,3 +211,77 @@ TEST(BeltWrap, ArcLengthQuadratureMatchesFineSum) {
 
 }  // namespace
 }  // namespace seatsim
+
+namespace seatsim {
+namespace {
+
+// A lap belt sliding down the front of an ellipsoid stops on its floor: the application point's
+// height is then exactly the floor, and without the floor it would have gone lower (the
+// unconstrained least-length plane is the independent reference).
+TEST(BeltSliding, LapBeltFloorStopsDownwardSlide) {
+  BeltEllipsoid e;
+  e.semi_axes = Vec3(0.12, 0.185, 0.11);  // pelvis-like, data.md §4 [D]
+  const RestraintBodyMotion body = test::body_at(Vec3::Zero());
+  // Ends low, level with the centre: the shortest route runs down the front and under the body
+  // (its vertical semi-axis is the smallest; docs/restraint.md §9).
+  const Vec3 p(0.0, 0.25, -0.10), q(0.0, -0.25, -0.10);
+  const Vec3 start(0.12, 0.0, 0.02);
+  const double free_z = slide_belt_frictionless(e, body, p, q, start).contact.z();
+  const double floor_z = -0.02;
+  ASSERT_LT(free_z, floor_z - 0.01);  // the case is one where the floor matters
+  const BeltSlideResult r = slide_belt_frictionless(e, body, p, q, start, floor_z);
+  const BeltPath path = wrap_belt(e, body, p, q, r.contact);
+  ASSERT_TRUE(path.wrapped);
+  EXPECT_NEAR(path.application_point.z(), floor_z, 1e-6);
+  // With friction the slide is limited by the floor too.
+  const BeltSlideResult rf = slide_belt(e, body, p, q, start, 0.05, 3000.0, 3000.0, floor_z);
+  EXPECT_GE(wrap_belt(e, body, p, q, rf.contact).application_point.z(), floor_z - 1e-6);
+}
+
+// An end that has sunk into the body is taken on its surface, so the path length is continuous
+// as the buckle crosses the surface (second method: the length just outside the surface).
+TEST(BeltWrap, EndJustInsideTheBodyGivesTheSamePathAsJustOutside) {
+  BeltEllipsoid e;
+  e.semi_axes = Vec3(0.12, 0.185, 0.11);
+  const RestraintBodyMotion body = test::body_at(Vec3::Zero());
+  const Vec3 p(-0.15, 0.25, 0.0), c(0.12, 0.05, 0.0);
+  const BeltPath out = wrap_belt(e, body, p, Vec3(0.12 + 1e-7, 0, 0), c);
+  const BeltPath in = wrap_belt(e, body, p, Vec3(0.12 - 1e-7, 0, 0), c);
+  ASSERT_TRUE(out.wrapped);
+  ASSERT_TRUE(in.wrapped);
+  EXPECT_NEAR(in.length, out.length, 1e-6);
+  EXPECT_GT(in.dir_q.dot(out.dir_q), std::cos(1e-3));  // no abrupt turn of the belt direction
+}
+
+// A guided shoulder strap: the belt is massless, so the loads it puts on the body (at the guide
+// and over the arc) add up to the pulls of its two ends, and its length is the straight piece
+// anchor -> guide plus the wrap guide -> buckle (statics, independent of the wrap geometry).
+TEST(ShoulderGuide, LoadsOnTheBodyBalanceTheEndPulls) {
+  BeltEllipsoid e;
+  e.semi_axes = Vec3(0.125, 0.17, 0.23);  // chest, data.md §4 [D]
+  const RestraintBodyMotion body = test::body_at(Vec3::Zero());
+  BeltSectionModel m;
+  m.webbing.curve = test::linear_curve(1e5);
+  m.webbing.free_length = 0.6;
+  m.webbing.friction = 0.0;
+  m.body = RestraintBody::upper_torso;
+  m.guided = true;
+  m.guide = Vec3(0.25, 0.60, 0.76).normalized().cwiseProduct(e.semi_axes) * 1.01;
+  BeltSectionState s;
+  s.contact = Vec3(0.125, 0.0, 0.0);
+  const Vec3 a(-0.20, 0.20, 0.45), b(0.10, -0.12, -0.30);
+  BeltSectionForces f;
+  compute_section_forces(m, s, e, body, a, Vec3::Zero(), b, Vec3::Zero(), f);
+  const BeltPath wrap = wrap_belt(e, body, m.guide, b, s.contact);
+  ASSERT_TRUE(wrap.wrapped);
+  EXPECT_NEAR(f.length, (a - m.guide).norm() + wrap.length, 1e-12);
+  ASSERT_GT(f.tension_anchor, 1000.0);
+  const Vec3 end_pulls = f.tension_anchor * (a - m.guide).normalized() + f.tension_buckle * wrap.dir_q;
+  EXPECT_NEAR((f.body_force + f.guide_force - end_pulls).norm(), 0.0, 1e-9 * end_pulls.norm());
+  // And the anchor and buckle take the opposite: the whole belt is in equilibrium.
+  EXPECT_NEAR((f.body_force + f.guide_force + f.anchor_force + f.buckle_force).norm(), 0.0,
+              1e-9 * end_pulls.norm());
+}
+
+}  // namespace
+}  // namespace seatsim
