@@ -24,7 +24,7 @@ Mat3 section_pull_jacobian(const Vec3& e, double tension, double stiffness, doub
   // A short straight part is the belt leaving the buckle along the body: its transverse
   // stiffness is then set by the body's curvature, ~ T / R; R = 0.05 m, about half the torso
   // ellipsoids' smallest semi-axis (0.11 m, data.md §4), converged best on the tests and bench.
-  const double l = std::max(straight_length, 0.005);
+  const double l = std::max(straight_length, 0.05);
   return -stiffness * ee - (tension / l) * (Mat3::Identity() - ee);
 }
 

@@ -240,6 +240,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
     y = y_end;
     settle_json["residual_speed_m_s"] = y.tail<kNv>().head<3>().norm();
   }
+  const auto wall_settled = std::chrono::steady_clock::now();
   d.occupant.q = y.head<kNq>();
   set_uniform_velocity(d.occupant, m.crash.initial_attitude * m.crash.initial_velocity);
   compute_kinematics(m.occupant, d.occupant);
@@ -263,6 +264,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   }
 
   // ---- the crash --------------------------------------------------------------------------
+  const auto wall_fitted = std::chrono::steady_clock::now();
   d.crash_active = true;
   d.t_last_accept = 0.0;
   ChannelTable& table = out.channels;
@@ -290,6 +292,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
     }
   }
   const double t_reached = table.rows() ? table.values[(table.rows() - 1) * table.names.size()] : 0.0;
+  const auto wall_crash = std::chrono::steady_clock::now();
 
   // ---- summary.json ---------------------------------------------------------------------------
   json& s = out.summary;
@@ -376,7 +379,14 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   s["warnings"] = warnings;
   s["assumptions"] = assumptions_json(m);
   out.model = model_json(m);
-  out.timing = {{"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()}};
+  const auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+  const auto wall_end = std::chrono::steady_clock::now();
+  // Phases of run_simulation (writing the files comes after and is not included).
+  out.timing = {{"wall_s", seconds(wall0, wall_end)},
+                {"settle_s", seconds(wall0, wall_settled)},
+                {"belt_fit_s", seconds(wall_settled, wall_fitted)},
+                {"crash_s", seconds(wall_fitted, wall_crash)},
+                {"summary_s", seconds(wall_crash, wall_end)}};
   return out;
 }
 
