@@ -13,21 +13,62 @@ double compute_stop_moment(const JointResistance& j, double excess) {
   return j.stop_stiffness * (excess - 0.5 * w);
 }
 
+// Spring plus dashpot of a stop for an excess and its rate: >= 0 (it only pushes out; a
+// dashpot pulling the joint back into the stop as it leaves would be adhesion).
+double stop_with_damping(const JointResistance& j, double excess, double excess_rate) {
+  if (excess <= 0.0) return 0.0;
+  const double ramp = j.stop_onset > 0.0 ? std::min(1.0, excess / j.stop_onset) : 1.0;
+  return std::max(0.0, compute_stop_moment(j, excess) + j.stop_damping * ramp * excess_rate);
+}
+
 double compute_hinge_resistance(const JointResistance& j, double angle, double rate) {
-  double m = -compute_stop_moment(j, angle - j.upper_limit) +
-             compute_stop_moment(j, j.lower_limit - angle);
+  double m = -stop_with_damping(j, angle - j.upper_limit, rate) + stop_with_damping(j, j.lower_limit - angle, -rate);
   m -= j.damping * rate;
   // Dummy constant moment, smooth through zero rate: T tanh(rate / rate0).
   if (j.friction_torque > 0.0) m -= j.friction_torque * std::tanh(rate / j.friction_rate);
   return m;
 }
 
+namespace {
+
+// Stop of a ball joint with per-axis limits L_i (by the sign of phi_i): the boundary is the
+// ellipsoid s(phi) = |D^-1 phi| = 1, and the stop acts on the excess angle along the ray,
+// e = |phi| (1 - 1/s), through the same potential as the isotropic stop, V = W(e), W' = the stop
+// moment. The generalised moment is -J_r^-T grad V, J_r^-1 the right-Jacobian inverse of the
+// rotation vector (phi' = J_r^-1(phi) w for w in child axes), so the stop is exactly
+// conservative; for an isotropic cone grad V is along phi and this is -W'(e) phi_hat.
+Vec3 anisotropic_stop_moment(const JointResistance& j, const Vec3& phi, const Vec3& w) {
+  const double angle = phi.norm();
+  if (!(angle > 1e-12)) return Vec3::Zero();
+  Vec3 lim;
+  for (int i = 0; i < 3; ++i) lim[i] = phi[i] >= 0.0 ? j.ball_limit_positive[i] : j.ball_limit_negative[i];
+  const Vec3 scaled = phi.cwiseQuotient(lim);
+  const double s = scaled.norm();
+  if (s <= 1.0) return Vec3::Zero();
+  const double excess = angle * (1.0 - 1.0 / s);
+  const Vec3 grad_s = scaled.cwiseQuotient(lim) / s;
+  const Vec3 grad_e = (1.0 - 1.0 / s) * (phi / angle) + (angle / (s * s)) * grad_s;
+  // J_r^-T = I - [phi]x / 2 + c [phi]x^2, c = 1/theta^2 - (1 + cos theta) / (2 theta sin theta).
+  const double c = 1.0 / (angle * angle) - (1.0 + std::cos(angle)) / (2.0 * angle * std::sin(angle));
+  const Vec3 px = phi.cross(grad_e);
+  const Vec3 jt_grad = grad_e - 0.5 * px + c * phi.cross(px);
+  // The excess grows at de/dt = grad_e . phi' = (J_r^-T grad_e) . w.
+  return -stop_with_damping(j, excess, jt_grad.dot(w)) * jt_grad;
+}
+
+}  // namespace
+
 Vec3 compute_ball_resistance(const JointResistance& j, const Vec3& phi, const Vec3& w) {
   Vec3 m = -j.damping * w;
   const double angle = phi.norm();
-  // The spring acts along the rotation axis: its moment is -dV/d|phi| phi_hat, conservative
-  // because d|phi|/dt = phi_hat . w exactly.
-  if (angle > 1e-12) m -= compute_stop_moment(j, angle - j.upper_limit) / angle * phi;
+  if (j.ball_limit_positive.minCoeff() > 0.0 && j.ball_limit_negative.minCoeff() > 0.0) {
+    m += anisotropic_stop_moment(j, phi, w);
+  } else if (angle > 1e-12) {
+    // The spring acts along the rotation axis: its moment is -dV/d|phi| phi_hat, conservative
+    // because d|phi|/dt = phi_hat . w exactly (and that is the excess rate of the dashpot).
+    const Vec3 axis = phi / angle;
+    m -= stop_with_damping(j, angle - j.upper_limit, axis.dot(w)) * axis;
+  }
   if (j.friction_torque > 0.0) {
     const double rate = w.norm();
     // T tanh(|w| / w0) w_hat, with its limit T w / w0 at rest.

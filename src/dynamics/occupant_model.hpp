@@ -103,8 +103,15 @@ struct JointResistance {
   // hinge the signed angle about y with its own lower and upper limit.
   double lower_limit = -kPi;        // rad (hinge only)
   double upper_limit = kPi;         // rad
+  // Ball joints with a different range per axis (the lumbar spine: flexion, extension, lateral
+  // bend and axial rotation differ): limits of each rotation-vector component, for positive and
+  // negative values, rad. Zero: the isotropic cone upper_limit.
+  Vec3 ball_limit_positive = Vec3::Zero();
+  Vec3 ball_limit_negative = Vec3::Zero();
   double stop_stiffness = 0.0;      // N m / rad beyond the limit (after the onset)
   double stop_onset = 0.0;          // rad: width of the quadratic onset that keeps the moment C1
+  double stop_damping = 0.0;        // N m s / rad: dashpot of the stop, acting on the excess rate
+                                    // while in it (full after the onset), never pulling inward
   double damping = 0.0;             // N m s / rad, viscous, on the relative angular velocity
   double friction_torque = 0.0;     // N m, dummy "1 g" constant moment (0 for the human)
   double friction_rate = 0.2;       // rad/s: tanh regularisation rate of the constant moment

@@ -180,6 +180,9 @@ const std::vector<OccupantAssumption>& common_assumptions() {
       {"joint.stop_stiffness",
        "stop stiffness so the distal part held at 1 g penetrates 2 deg under 30 g, 1 deg C1 onset (data.md "
        "§3.2 [D])"},
+      {"joint.stop_damping",
+       "joint stops are dashpot-damped at 50 % of critical on the stop's mode (restitution 0.16), acting only "
+       "while in the stop and never pulling inward: rubber bumpers absorb most of an impact [D]; no measured value"},
       {"joint.damping",
        "viscous damping 10 % of critical on each joint's gravity-pendulum mode in the reference position "
        "(data.md §3.2 [D]); the paper tuned its damping to CAMI tests (values not published)"},
@@ -236,9 +239,18 @@ void derive_joint_resistance(OccupantModel& m, JointKind kind) {
     r.stop_onset = 1.0 * kDeg;
     r.stop_stiffness = 30.0 * t1g / (2.0 * kDeg);
     r.damping = 2.0 * 0.10 * std::sqrt(t1g * iy);
+    // Stop dashpot: 50 % of critical on the stop's own mode (restitution exp(-0.5 pi / sqrt(0.75))
+    // = 0.16): dummy joint stops are rubber bumpers that absorb most of an impact [D].
+    r.stop_damping = 2.0 * 0.5 * std::sqrt(r.stop_stiffness * iy);
     r.friction_torque = kind == JointKind::kDummy ? t1g : 0.0;
     r.friction_rate = 0.2;
   }
+  // Lumbar: the trunk's clinical ranges per axis, data.md §3.1 [R]: flexion 80, extension 30,
+  // lateral bend 35, axial rotation 45 deg (x roll = lateral bend, y pitch = flexion(+) /
+  // extension(-), z yaw = rotation). Without them a diagonal belt twists the chest 70 deg.
+  JointResistance& lumbar = m.resistance[index(Joint::kLumbar)];
+  lumbar.ball_limit_positive = Vec3(35, 80, 45) * kDeg;
+  lumbar.ball_limit_negative = Vec3(35, 30, 45) * kDeg;
 }
 
 OccupantModel make_occupant(OccupantKind kind, JointKind joints) {

@@ -38,8 +38,8 @@ constexpr std::array<RestraintAssumption, 10> kAssumptions{{
      "default ASIS on the pelvis ellipsoid's front x-z section 30 deg above its centre: a geometric stand-in, "
      "not a measured landmark (give asis_point from a dummy drawing)"},
     {"restraint.submarining_min_tension",
-     "submarining criterion applied once a lap section carries >= 100 N: above fitting preloads (tens of N), "
-     "well below crash loads (kN)"},
+     "submarining criterion applied while a lap section carries >= 1 kN: the belt is then restraining the pelvis "
+     "(1 kN is about 1.3 g on a 77 kg occupant), not resting on it (fitting preloads are tens of N)"},
     {"restraint.rate_terms",
      "webbing rate of Eq. (3) from dL/dt of the rigid-body wrap (envelope theorem); buckle velocity taken as the "
      "pelvis material velocity at B; reel payout rate not subtracted"},

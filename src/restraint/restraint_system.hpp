@@ -62,7 +62,7 @@ struct RestraintModel {
   // accepted step to where |F_t| = mu N. 0: the buckle slides freely (pure Newton equilibrium).
   double buckle_friction = 0.0;
   Vec3 asis_point = Vec3::Zero();    // pelvis axes, m: anterior-superior iliac spine (submarining line)
-  double submarining_min_tension = 100.0;  // N, lap tension from which the criterion applies
+  double submarining_min_tension = 1000.0;  // N, lap tension from which the criterion applies
   int buckle_max_iterations = 12;          // Newton cap per evaluation
   // N, force residual accepted at the buckle, plus 1e-6 x the sum of tensions: 0.01 N is far below
   // any belt load of interest and above the geometric round-off floor (~1e-3 N at 1e5 N/m).
