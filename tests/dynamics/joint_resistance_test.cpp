@@ -111,3 +111,69 @@ TEST(JointResistance, StopSpringIsConservativeAlongAPath) {
 
 }  // namespace
 }  // namespace seatsim
+
+namespace seatsim {
+namespace {
+
+// Potential of the per-axis (lumbar) stop, from its definition: the excess along the ray
+// e = |phi| (1 - 1/s), s = |D^-1 phi|, V = integral of the stop moment over the excess (Simpson).
+double anisotropic_potential(const JointResistance& j, const Vec3& phi) {
+  Vec3 lim;
+  for (int i = 0; i < 3; ++i) lim[i] = phi[i] >= 0.0 ? j.ball_limit_positive[i] : j.ball_limit_negative[i];
+  const double s = phi.cwiseQuotient(lim).norm();
+  if (s <= 1.0) return 0.0;
+  const double e = phi.norm() * (1.0 - 1.0 / s);
+  constexpr int n = 2000;
+  double sum = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const double w = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+    sum += w * compute_stop_moment(j, e * k / n);
+  }
+  return sum * e / (3.0 * n);
+}
+
+// Second method: the moment's power equals -dV/dt along the joint's real motion, the quaternion
+// advanced by q (x) exp(w dt / 2) with w in child axes (central differences). This checks the
+// rotation-vector Jacobian J_r^-T of the stop, so that it neither makes nor loses energy.
+TEST(JointResistance, PerAxisBallStopIsConservative) {
+  JointResistance j;
+  j.stop_stiffness = 800.0;
+  j.stop_onset = 0.02;
+  j.ball_limit_positive = Vec3(0.6, 1.4, 0.8);
+  j.ball_limit_negative = Vec3(0.6, 0.5, 0.8);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int checked = 0;
+  for (int trial = 0; trial < 200 && checked < 40; ++trial) {
+    const Vec3 phi(1.2 * u(rng), 1.8 * u(rng), 1.2 * u(rng));
+    if (phi.norm() > 2.8 || anisotropic_potential(j, phi) == 0.0) continue;
+    const Vec3 w(u(rng), u(rng), u(rng));
+    const Quat q = quat_from_rotation_vector(phi);
+    constexpr double dt = 1e-6;
+    const Vec3 phi_p = rotation_vector_from_quat(q * quat_from_rotation_vector(w * dt));
+    const Vec3 phi_m = rotation_vector_from_quat(q * quat_from_rotation_vector(-w * dt));
+    const double dvdt = (anisotropic_potential(j, phi_p) - anisotropic_potential(j, phi_m)) / (2.0 * dt);
+    const double power = compute_ball_resistance(j, phi, w).dot(w);
+    EXPECT_NEAR(power, -dvdt, 1e-5 * std::max(1.0, std::abs(dvdt))) << "phi " << phi.transpose();
+    ++checked;
+  }
+  EXPECT_GE(checked, 20);
+}
+
+// The stop's dashpot takes energy out while the joint presses into the stop and never pulls it
+// back in as it leaves (the moment keeps the sign of the spring's).
+TEST(JointResistance, StopDashpotDissipatesAndNeverPullsInward) {
+  JointResistance j;
+  j.lower_limit = -0.6;
+  j.upper_limit = 0.5;
+  j.stop_stiffness = 400.0;
+  j.stop_onset = 0.01;
+  j.stop_damping = 50.0;
+  const double spring = compute_stop_moment(j, 0.1);
+  EXPECT_NEAR(compute_hinge_resistance(j, 0.6, 2.0), -(spring + 50.0 * 2.0), 1e-12);   // pressing in
+  EXPECT_NEAR(compute_hinge_resistance(j, 0.6, -0.2), -(spring - 50.0 * 0.2), 1e-12);  // leaving
+  EXPECT_EQ(compute_hinge_resistance(j, 0.6, -100.0), 0.0);                             // no adhesion
+}
+
+}  // namespace
+}  // namespace seatsim
