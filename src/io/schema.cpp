@@ -141,6 +141,21 @@ Field crash_section() {
           bounded(quantity("gravity", dim::kAcceleration, "9.80665 m/s^2",
                            "Gravitational acceleration, along -Z of the inertial frame."),
                   0.0, 100.0),
+          // Standard regulation tests (src/crash/standard_tests.cpp): one block, sets the pulse
+          // and the aircraft attitude as the regulation states them.
+          choice("standard",
+                 {"14cfr23.562-test1-first-row", "14cfr23.562-test1-other-rows", "14cfr23.562-test2-first-row",
+                  "14cfr23.562-test2-other-rows", "14cfr25.562-test1", "14cfr25.562-test2", "14cfr27.562-test1",
+                  "14cfr27.562-test2", "14cfr29.562-test1", "14cfr29.562-test2"},
+                 std::nullopt,
+                 "A 14 CFR xx.562 dynamic test: the ideal triangular pulse (minimum peak at the maximum rise "
+                 "time, area the minimum velocity change) along the regulation's impact vector; test 1 also "
+                 "pitches the aircraft 30 deg nose down so the impact vector is vertical. Excludes "
+                 "crash.pulse and crash.initial_attitude."),
+          choice("standard_yaw", {"left", "right"}, std::nullopt,
+                 "Test 2 only (required there): side of the 10 deg yaw. left: the impact vector points 10 deg "
+                 "to the left of x (the occupant moves forward and left relative to the seat); right: to the "
+                 "right. The regulation takes the side that is worse for the restraint."),
           section("pulse",
                   "A built-in deceleration pulse along the impact vector. Give two of peak, duration and "
                   "velocity_change (trapezoid: peak and durations).",
