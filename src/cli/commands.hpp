@@ -22,4 +22,5 @@ namespace seatsim {
 void add_injury_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_compare_command(CLI::App& app);  // compare.cpp
 }  // namespace seatsim

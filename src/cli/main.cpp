@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   seatsim::add_report_command(app);
   seatsim::add_injury_command(app);
   seatsim::add_check_command(app);
+  seatsim::add_compare_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
