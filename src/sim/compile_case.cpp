@@ -1,6 +1,5 @@
 #include "sim/compile_case.hpp"
 
-#include "crash/standard_tests.hpp"
 #include "math/rotation.hpp"
 
 #include <fmt/format.h>
@@ -52,35 +51,9 @@ SimulationSettings compile_simulation(const Case& c) {
   return s;
 }
 
-// crash.standard: the regulation's ideal pulse and attitude (src/crash/standard_tests.cpp)
-// replace the pulse and attitude; the keys of those would contradict it, so they are errors.
-void compile_standard_test(const Case& c, CrashModel& m) {
-  if (!c.present("crash.standard")) {
-    if (c.present("crash.standard_yaw")) c.fail("crash.standard_yaw", "needs crash.standard");
-    return;
-  }
-  const StandardTest* t = find_standard_test(c.text("crash.standard"));
-  if (t == nullptr) c.fail("crash.standard", "unknown standard test");  // the schema's choices prevent it
-  for (const char* k : {"crash.pulse.shape", "crash.pulse.peak", "crash.pulse.duration", "crash.pulse.velocity_change",
-                        "crash.pulse.rise_time", "crash.pulse.fall_time", "crash.pulse.direction.azimuth",
-                        "crash.pulse.direction.elevation", "crash.initial_attitude.yaw",
-                        "crash.initial_attitude.pitch", "crash.initial_attitude.roll"})
-    if (c.node(k).given) c.fail(k, "is set by crash.standard; remove one of the two");
-  StandardYaw yaw = StandardYaw::none;
-  if (t->yaw != 0.0) {
-    if (!c.present("crash.standard_yaw"))
-      c.fail("crash.standard", "test 2 needs crash.standard_yaw: left or right (the regulation takes the worse side)");
-    yaw = c.text("crash.standard_yaw") == "left" ? StandardYaw::left : StandardYaw::right;
-  } else if (c.present("crash.standard_yaw")) {
-    c.fail("crash.standard_yaw", "applies to test 2 only (test 1 has no yaw)");
-  }
-  m.pulse = ideal_pulse(*t, yaw);
-  m.pulse.start_time = c.number("crash.pulse.start_time");
-  m.initial_attitude = matrix_from_euler({0.0, t->attitude_pitch, 0.0});
-}
-
 CrashModel compile_crash(const Case& c) {
   CrashModel m;
+  check_standard_test_keys(c);
   PulseSpec spec;
   const std::string& shape = c.text("crash.pulse.shape");
   spec.shape = shape == "half_sine"   ? PulseShape::half_sine
@@ -132,9 +105,7 @@ Model compile_model(const Case& c) {
   m.description = c.text("description");
   m.sim = compile_simulation(c);
   m.crash = compile_crash(c);
-  if (const StandardTest* t = c.present("crash.standard") ? find_standard_test(c.text("crash.standard")) : nullptr;
-      t != nullptr && t->recalled)
-    m.assumptions.push_back({"crash.standard", std::string(t->key), std::string(t->source)});
+  add_standard_test_assumptions(c, m);
   compile_occupant_and_seat(c, m);
   compile_restraint(c, m);
   if (c.present("injury.si_until")) m.si_until = c.number("injury.si_until");

@@ -11,5 +11,10 @@ Model compile_model(const Case& c);
 void compile_occupant_and_seat(const Case& c, Model& m);
 // Restraint configuration, anchors and webbing (free lengths fitted after settling).
 void compile_restraint(const Case& c, Model& m);
+// crash.standard (compile_standard_test.cpp): rejects pulse and attitude keys beside it (call
+// before the pulse is compiled); replaces the pulse and attitude; lists [R] test values.
+void check_standard_test_keys(const Case& c);
+void compile_standard_test(const Case& c, CrashModel& m);
+void add_standard_test_assumptions(const Case& c, Model& m);
 
 }  // namespace seatsim
