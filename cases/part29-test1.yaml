@@ -53,8 +53,8 @@ cushions:
     force_deflection: {units: [mm, N], points: [[10, 200], [50, 1200], [65, 10000]]}
     friction: 0.5
 restraint:
-  # Assumption: a lap belt and a diagonal shoulder belt over the left shoulder, as a
-  # transport rotorcraft passenger seat (part27-test1 has the double harness of a crew seat).
+  # Assumption: a lap belt and a diagonal shoulder belt over the left shoulder, the cami-sled
+  # restraint (as part27-test1).
   type: lap_diagonal_left
   anchors:
     # Assumption, as cami-sled: lap anchors 0.5 m apart, 50 mm behind the seat reference point

@@ -47,5 +47,24 @@ TEST(InitialPosition, NoDriftWithoutAPulse) {
     EXPECT_NEAR(column_at(t, c, t.rows() - 1), column_at(t, c, 0), 1e-3) << c;
 }
 
+
+// The posture is placed in aircraft axes and turned with the aircraft's t = 0 attitude: in an
+// aircraft pitched 10 deg nose up the occupant starts in its seat (not 0.14 m off it at the
+// head) and the tilted weight leans it into the back. Independent answer: relative to the
+// aircraft the settled position is that of the level aircraft, up to the cushions' give under
+// the tilted weight (0.17 W on the back: a few mm).
+TEST(InitialPosition, PitchedAircraftStartsWithTheOccupantInItsSeat) {
+  const std::string pitched = std::string(kCase) + "  pan: {friction: 0.5}\n";
+  std::string level_text = pitched, tilted_text = pitched;
+  tilted_text.replace(tilted_text.find("crash: {pulse: {shape: none}}"), 29,
+                      "crash: {pulse: {shape: none}, initial_attitude: {pitch: -10 deg}}");
+  const RunOutput level = run_simulation(compile_model(parse_case(level_text, "level.yaml")));
+  const RunOutput tilted = run_simulation(compile_model(parse_case(tilted_text, "tilted.yaml")));
+  ASSERT_EQ(level.status, RunStatus::completed) << level.failure;
+  ASSERT_EQ(tilted.status, RunStatus::completed) << tilted.failure;
+  for (const char* c : {"pelvis_x_m", "pelvis_z_m", "head_x_m", "head_z_m"})
+    EXPECT_NEAR(column_at(tilted.channels, c, 0), column_at(level.channels, c, 0), 0.02) << c;  // pelvis ~3 mm, head ~12 mm (neck)
+}
+
 }  // namespace
 }  // namespace seatsim
