@@ -53,6 +53,7 @@ SimulationSettings compile_simulation(const Case& c) {
 
 CrashModel compile_crash(const Case& c) {
   CrashModel m;
+  check_standard_test_keys(c);
   PulseSpec spec;
   const std::string& shape = c.text("crash.pulse.shape");
   spec.shape = shape == "half_sine"   ? PulseShape::half_sine
@@ -81,6 +82,7 @@ CrashModel compile_crash(const Case& c) {
   // The paper's sequence (Fig. 2): psi about Z, theta about y', phi about x''.
   m.initial_attitude = matrix_from_euler({c.number("crash.initial_attitude.yaw"), c.number("crash.initial_attitude.pitch"),
                                           c.number("crash.initial_attitude.roll")});
+  compile_standard_test(c, m);
   m.initial_angular_velocity = Vec3(c.number("crash.initial_rates.roll"), c.number("crash.initial_rates.pitch"),
                                     c.number("crash.initial_rates.yaw"));
   if (c.present("crash.initial_velocity")) {
@@ -103,6 +105,7 @@ Model compile_model(const Case& c) {
   m.description = c.text("description");
   m.sim = compile_simulation(c);
   m.crash = compile_crash(c);
+  add_standard_test_assumptions(c, m);
   compile_occupant_and_seat(c, m);
   compile_restraint(c, m);
   if (c.present("injury.si_until")) m.si_until = c.number("injury.si_until");
