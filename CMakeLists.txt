@@ -20,6 +20,10 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# PLplot (Debian libplplot-dev; PNG output needs plplot-driver-cairo at run time): the static
+# plots of `--plots png`. Through pkg-config: its CMake package also exports every binding.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SEATSIM_WERROR)
@@ -62,7 +66,7 @@ seatsim_module(contact   DEPS seatsim_math)
 seatsim_module(restraint DEPS seatsim_contact seatsim_math)
 seatsim_module(seat      DEPS seatsim_math)
 seatsim_module(injury    DEPS seatsim_math nlohmann_json::nlohmann_json fmt::fmt)
-seatsim_module(report    DEPS seatsim_io nlohmann_json::nlohmann_json fmt::fmt)
+seatsim_module(report    DEPS seatsim_io seatsim_injury nlohmann_json::nlohmann_json fmt::fmt PkgConfig::PLPLOT)
 seatsim_module(io        DEPS seatsim_units seatsim_math yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 seatsim_module(sim       DEPS seatsim_io seatsim_crash seatsim_occupant seatsim_dynamics seatsim_integrate
                               seatsim_contact seatsim_restraint seatsim_injury seatsim_report)

@@ -20,3 +20,9 @@ foreach(dir ${test_dirs})
     endif()
   endif()
 endforeach()
+
+# The PNG plot test decodes the images with libpng (Debian libpng-dev), independently of PLplot.
+if(TARGET test_report)
+  find_package(PNG REQUIRED)
+  target_link_libraries(test_report PRIVATE PNG::PNG)
+endif()

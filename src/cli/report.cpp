@@ -1,5 +1,6 @@
 // `seatsim report DIR`: rebuilds DIR/report.html from DIR/channels.csv, DIR/summary.json and
-// DIR/model.json alone (docs/report.md). Declared in cli/commands.hpp; main.cpp calls it.
+// DIR/model.json alone (docs/report.md); with --plots png also DIR/plots/*.png.
+// Declared in cli/commands.hpp; main.cpp calls it.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -9,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "report/png_plots.hpp"
 #include "report/report_error.hpp"
 #include "report/write_report.hpp"
 
@@ -19,13 +21,20 @@ void add_report_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "report", "Rebuild DIR/report.html (plots, 3D view, injury table) from the run's channels.csv, "
                 "summary.json and model.json");
+  auto plots = std::make_shared<std::string>();
   cmd->add_option("DIR", *dir, "Run output folder")->required();
-  cmd->callback([dir]() {
+  cmd->add_option("--plots", *plots, "Also write the main plots as image files into DIR/plots/ (png)")
+      ->check(CLI::IsMember({"png"}));
+  cmd->callback([dir, plots]() {
     try {
       const ReportResult r = write_report(*dir);
       for (const auto& n : r.notes) std::cerr << "seatsim report: note: " << n << '\n';
       std::cout << fmt::format("seatsim report: wrote {} ({:.2f} MB)\n", r.path.string(),
                                static_cast<double>(r.bytes) / 1.0e6);
+      if (*plots == "png") {
+        const PngPlotsResult p = write_png_plots(*dir);
+        std::cout << fmt::format("seatsim report: wrote {} PNG plots in {}\n", p.files.size(), p.dir.string());
+      }
     } catch (const ReportError& e) {
       // A missing or invalid run file (or an unwritable folder): exit code 2, bad input.
       std::cerr << "seatsim report: error: " << e.what() << '\n';

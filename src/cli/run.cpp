@@ -1,4 +1,4 @@
-// `seatsim run CASE.yaml [-o DIR] [--quiet]`
+// `seatsim run CASE.yaml [-o DIR] [--quiet] [--plots png]`
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "io/case.hpp"
+#include "report/png_plots.hpp"
 #include "sim/compile_case.hpp"
 #include "sim/run.hpp"
 
@@ -32,9 +33,12 @@ void add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Simulate a case and write channels.csv, summary.json, model.json");
   static std::string case_file, out_dir;
   static bool quiet = false;
+  static std::string plots;
   cmd->add_option("case", case_file, "Case file (YAML)")->required();
   cmd->add_option("-o,--output", out_dir, "Output folder (default out/<case name>/)");
   cmd->add_flag("-q,--quiet", quiet, "Print nothing but the final summary");
+  cmd->add_option("--plots", plots, "Also write the main plots as image files into DIR/plots/ (png)")
+      ->check(CLI::IsMember({"png"}));
   cmd->callback([] {
     Model model;
     try {
@@ -54,12 +58,13 @@ void add_run_command(CLI::App& app) {
     if (show_progress) fmt::print(stderr, "\n");
     try {
       write_outputs(out, dir);
+      if (plots == "png") write_png_plots(dir);  // from the files just written, as `seatsim report`
     } catch (const std::exception& e) {
       fmt::print(stderr, "seatsim: cannot write outputs: {}\n", e.what());
       throw CLI::RuntimeError(kExitInternal);
     }
     fmt::print("{}", format_summary(out, model.sim.output_units));
-    fmt::print("  outputs in {}\n", dir.string());
+    fmt::print("  outputs in {}{}\n", dir.string(), plots == "png" ? " (PNG plots in plots/)" : "");
     if (out.status == RunStatus::failed) throw CLI::RuntimeError(kExitFailed);
     if (out.status == RunStatus::interrupted) throw CLI::RuntimeError(128 + out.interrupt_signal);
   });

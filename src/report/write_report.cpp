@@ -13,7 +13,7 @@
 
 namespace seatsim {
 
-ReportResult write_report(const std::filesystem::path& dir) {
+ReportInputs read_report_inputs(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir)) {
     throw ReportError(fmt::format("{}: not a directory, expected a run folder with channels.csv, summary.json "
                                   "and model.json",
@@ -27,7 +27,11 @@ ReportResult write_report(const std::filesystem::path& dir) {
   const auto model_path = dir / "model.json";
   in.model = read_json_file(model_path);
   check_model(in.model, model_path.string());
+  return in;
+}
 
+ReportResult write_report(const std::filesystem::path& dir) {
+  const ReportInputs in = read_report_inputs(dir);
   ReportResult result;
   for (const auto& name : in.channels.names) {
     if (channel_unit_suffix(name).empty()) {

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "report/report_html.hpp"
+
 namespace seatsim {
 
 struct ReportResult {
@@ -14,6 +16,10 @@ struct ReportResult {
   std::size_t bytes = 0;           // its size
   std::vector<std::string> notes;  // inputs the page shows in part (e.g. a channel with no unit suffix)
 };
+
+// Reads DIR/channels.csv, DIR/summary.json and DIR/model.json and checks them against the
+// output contract (run_files.hpp); throws ReportError naming the file and the fault.
+ReportInputs read_report_inputs(const std::filesystem::path& dir);
 
 // Reads and checks the three files, assembles the page and writes DIR/report.html atomically
 // (a temporary file in DIR, then rename over the old one: a reader sees the old page or the
