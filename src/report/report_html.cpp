@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "report/report_bundle.hpp"
+#include "report/rule_checks.hpp"
 
 namespace seatsim {
 
@@ -114,6 +115,10 @@ std::string assemble_report_html(const ReportInputs& in) {
   html += "<script type=\"application/json\" id=\"seatsim-summary\">" + json_for_script(in.summary) + "</script>\n";
   html += "<script type=\"application/json\" id=\"seatsim-model\">" + json_for_script(in.model) + "</script>\n";
   html += "<script type=\"application/json\" id=\"seatsim-channels\">" + channels + "</script>\n";
+  // Limits the plots draw, from summary.json checks or seatsim's certification table
+  // (report/rule_checks.hpp), so the page and the PNG plots show the same line.
+  html += "<script type=\"application/json\" id=\"seatsim-limits\">" + json_for_script(plot_limits_json(in.summary)) +
+          "</script>\n";
   html += "<script>\n" + js + "\n</script>\n</body>\n</html>\n";
   return html;
 }

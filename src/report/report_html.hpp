@@ -5,6 +5,7 @@
 //   <script type="application/json" id="seatsim-summary"> summary.json </script>
 //   <script type="application/json" id="seatsim-model">   model.json   </script>
 //   <script type="application/json" id="seatsim-channels"> channels, packed per column </script>
+//   <script type="application/json" id="seatsim-limits">   limit lines of the plots  </script>
 //   <script> the bundle JS </script>
 // Channels are packed as {"rows": N, "columns": [{"name", "f32": base64 of N little-endian
 // IEEE-754 float32} | {"name", "const": v}]}: 5.33 characters per value (7 significant digits,

@@ -67,6 +67,30 @@ struct Checker {
   void optional_string(const json& obj, const std::string& path, const char* key) const {
     if (obj.contains(key)) string(obj.at(key), path + "." + key);
   }
+  // A value or limit of a checks row: a number, a flag (true/false) or null (missing).
+  void number_or_flag(const json& j, const std::string& path) const {
+    if (!j.is_null() && !j.is_number() && !j.is_boolean()) {
+      fail(path, fmt::format("is a {}, expected a number, true/false or null", type_name(j)));
+    }
+  }
+  void check_table(const json& t, const std::string& path) const {
+    object(t, path);
+    optional_string(t, path, "rule");
+    optional_string(t, path, "overall");
+    const json& rows = need(t, path, "rows");
+    array(rows, path + ".rows");
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const std::string rp = fmt::format("{}.rows[{}]", path, i);
+      const json& r = rows[i];
+      object(r, rp);
+      string(need(r, rp, "criterion"), rp + ".criterion");
+      number_or_flag(need(r, rp, "value"), rp + ".value");
+      number_or_flag(need(r, rp, "limit"), rp + ".limit");
+      if (r.contains("margin")) number(r.at("margin"), rp + ".margin", true);
+      for (const char* k : {"unit", "paragraph", "status", "tag", "source", "note"}) optional_string(r, rp, k);
+      if (!need(r, rp, "pass").is_boolean()) fail(rp + ".pass", "expected true or false");
+    }
+  }
   void plane(const json& p, const std::string& path, bool with_extent) const {
     object(p, path);
     optional_string(p, path, "name");
@@ -135,22 +159,14 @@ void check_summary(const json& s, const std::string& source) {
     }
   }
   if (s.contains("checks")) {
+    // One table {rule, rows} or, as `seatsim check` writes, one per rule: {<rule>: {rule,
+    // overall, rows}} (injury/certification_limits.hpp to_json).
     const json& ch = s.at("checks");
     c.object(ch, "checks");
-    c.optional_string(ch, "checks", "rule");
-    const json& rows = c.need(ch, "checks", "rows");
-    c.array(rows, "checks.rows");
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const std::string path = fmt::format("checks.rows[{}]", i);
-      const json& r = rows[i];
-      c.object(r, path);
-      c.string(c.need(r, path, "criterion"), path + ".criterion");
-      c.number(c.need(r, path, "value"), path + ".value", true);
-      c.number(c.need(r, path, "limit"), path + ".limit", true);
-      if (r.contains("margin")) c.number(r.at("margin"), path + ".margin", true);
-      c.optional_string(r, path, "unit");
-      c.optional_string(r, path, "paragraph");
-      if (!c.need(r, path, "pass").is_boolean()) c.fail(path + ".pass", "expected true or false");
+    if (ch.contains("rows")) {
+      c.check_table(ch, "checks");
+    } else {
+      for (const auto& [rule, table] : ch.items()) c.check_table(table, "checks." + rule);
     }
   }
   if (s.contains("contacts")) {

@@ -9,6 +9,12 @@
 //   - the injury, checks and peaks tables show the numbers of summary.json (to the 4
 //     significant figures the page prints);
 //   - the groups the page says are "not in this run" are really absent;
+//   - each plot's axes follow its data; the HIC window is shaded where summary.json puts it;
+//     the lumbar limit line sits at -limit; hover shows values with units; a click on a plot
+//     moves the slider; drag zooms and double-click resets;
+//   - Side, Front and Top views differ; belts change colour with tension; the head path is
+//     traced to the current time; contact events are marked;
+//   - every check table of summary.json (as `seatsim check` writes it) is shown, row by row;
 // and saves a full-page screenshot into the work folder.
 // and, with --partial, opens a second page made from a partial run (a failed run with few
 // channels) and checks that it builds without error and says what is missing.
@@ -102,6 +108,100 @@ const exitCode = await (async () => {
       check(missingText.includes('Not in this run'), `page names the ${info.missingPlots.length} plot groups not in this run`);
     }
 
+    // 3b. Axes follow the data: each plot's x axis spans the run, its y axis holds its data and
+    // is not much wider (the lumbar plot also holds its limit line).
+    const scales = await page.evaluate(() => window.seatsimReport.plots.map((p) => ({ id: p.id, ...window.seatsimReport.plotScale(p.id) })));
+    for (const sc of scales) {
+      if (!Number.isFinite(sc.dataMin)) continue;
+      const span = sc.dataMax - sc.dataMin;
+      const varies = span > 1e-6 * Math.max(Math.abs(sc.dataMax), Math.abs(sc.dataMin));
+      const holds = sc.ymin <= sc.dataMin + 1e-6 * Math.abs(span) && sc.ymax >= sc.dataMax - 1e-6 * Math.abs(span);
+      const tight = !varies || sc.id.startsWith('lumbar') || sc.ymax - sc.ymin <= 3 * span;
+      check(holds && tight, `plot "${sc.id}" y axis follows its data`, JSON.stringify(sc));
+    }
+
+    // 3c. The HIC window is shaded on the head plot, where summary.json puts it.
+    const inj0 = summary.injury ?? {};
+    if (typeof inj0.hic_t1_s === 'number' && typeof inj0.hic_t2_s === 'number') {
+      const band = await page.evaluate(() => {
+        const canvas = document.querySelector('[data-plot-id="head_accel"] canvas');
+        const { data, width, height } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
+        let first = -1; let last = -1; let n = 0;
+        for (let x = 0; x < width; ++x) {
+          let col = 0;
+          for (let y = 0; y < height; ++y) {
+            const i = 4 * (y * width + x);
+            // rgba(255, 170, 0, 0.18) on the transparent canvas: alpha about 46 of 255
+            if (data[i] > 235 && data[i + 1] > 150 && data[i + 1] < 190 && data[i + 2] < 40 && data[i + 3] > 25 && data[i + 3] < 80) ++col;
+          }
+          if (col > 20) { if (first < 0) first = x; last = x; n += col; }
+        }
+        return { first, last, n, scale: window.seatsimReport.plotScale('head_accel') };
+      });
+      const sc = band.scale;
+      const toT = (px) => sc.xmin + ((px - sc.bbox.left) / sc.bbox.width) * (sc.xmax - sc.xmin);
+      const pxPerS = sc.bbox.width / (sc.xmax - sc.xmin);
+      check(band.n > 1000 && Math.abs(toT(band.first) - inj0.hic_t1_s) * pxPerS < 3 && Math.abs(toT(band.last + 1) - inj0.hic_t2_s) * pxPerS < 3,
+        `HIC window shaded from ${inj0.hic_t1_s} to ${inj0.hic_t2_s} s on the head plot`,
+        `band pixels ${band.n}, columns ${band.first}-${band.last} = ${toT(band.first)}-${toT(band.last + 1)} s`);
+    }
+
+    // 3d. The lumbar compression limit line sits at -limit on the lumbar force plot.
+    const limits = JSON.parse(await page.textContent('#seatsim-limits'));
+    if (info.plots.some((p) => p.id === 'lumbar' || p.id === 'lumbar_N')) {
+      const lim = limits.lumbar_compression.limit_N;
+      const line = await page.evaluate(() => {
+        const id = window.seatsimReport.plots.some((p) => p.id === 'lumbar_N') ? 'lumbar_N' : 'lumbar';
+        const canvas = document.querySelector(`[data-plot-id="${id}"] canvas`);
+        const { data, width, height } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
+        let best = -1; let bestN = 0;
+        for (let y = 0; y < height; ++y) {
+          let n = 0;
+          for (let x = 0; x < width; ++x) {
+            const i = 4 * (y * width + x);
+            if (Math.abs(data[i] - 204) + data[i + 1] + data[i + 2] < 40 && data[i + 3] > 128) ++n;
+          }
+          if (n > bestN) { bestN = n; best = y; }
+        }
+        return { row: best, n: bestN, scale: window.seatsimReport.plotScale(id) };
+      });
+      const sc = line.scale;
+      const expectRow = sc.bbox.top + ((sc.ymax - -lim) / (sc.ymax - sc.ymin)) * sc.bbox.height;
+      check(line.n > 0.3 * sc.bbox.width && Math.abs(line.row - expectRow) < 3,
+        `lumbar limit line drawn at -${lim.toFixed(0)} N (${limits.lumbar_compression.paragraph})`,
+        `row ${line.row} (expected ${expectRow.toFixed(1)}), ${line.n} red pixels`);
+    }
+
+    // 3e. Hover shows values with units in the legend.
+    await page.locator('[data-plot-id="head_accel"]').scrollIntoViewIfNeeded();
+    const overBox = await page.locator('[data-plot-id="head_accel"] .u-over').boundingBox();
+    await page.mouse.move(overBox.x + overBox.width * 0.5, overBox.y + overBox.height * 0.5);
+    await page.waitForTimeout(100);
+    const legend = await page.evaluate(() => [...document.querySelectorAll('[data-plot-id="head_accel"] .u-legend .u-series')].map((r) => ({
+      label: r.querySelector('.u-label')?.textContent ?? '', value: r.querySelector('.u-value')?.textContent ?? '' })));
+    check(legend.length >= 2 && legend.slice(1).every((r) => r.label.endsWith('(g)') && Number.isFinite(Number(r.value))) && Number(legend[0].value) > 0,
+      'hover shows the values, with units, in the legend', JSON.stringify(legend));
+
+    // 3f. A click on a plot moves the time slider to that time; a drag zooms, a double-click resets.
+    await page.mouse.click(overBox.x + overBox.width * 0.8, overBox.y + overBox.height * 0.5);
+    await page.waitForTimeout(100);
+    const clicked = await page.evaluate(() => ({ frame: window.seatsimReport.frame, slider: Number(document.getElementById('time-slider').value) }));
+    check(clicked.frame === clicked.slider && Math.abs(clicked.frame / (info.rows - 1) - 0.8) < 0.05, 'a click on a plot moves the time slider there', JSON.stringify(clicked));
+    const before = await page.evaluate(() => window.seatsimReport.plotScale('head_accel'));
+    await page.mouse.move(overBox.x + overBox.width * 0.3, overBox.y + overBox.height * 0.5);
+    await page.mouse.down();
+    await page.mouse.move(overBox.x + overBox.width * 0.5, overBox.y + overBox.height * 0.5, { steps: 5 });
+    await page.mouse.up();
+    await page.waitForTimeout(100);
+    const zoomed = await page.evaluate(() => [window.seatsimReport.plotScale('head_accel'), window.seatsimReport.plotScale('pulse')]);
+    const w0 = before.xmax - before.xmin;
+    check(Math.abs((zoomed[0].xmax - zoomed[0].xmin) / w0 - 0.2) < 0.03, 'drag zooms the plot', `x ${zoomed[0].xmin}-${zoomed[0].xmax} of ${before.xmin}-${before.xmax}`);
+    await page.mouse.dblclick(overBox.x + overBox.width * 0.4, overBox.y + overBox.height * 0.5);
+    await page.waitForTimeout(100);
+    const reset = await page.evaluate(() => window.seatsimReport.plotScale('head_accel'));
+    check(Math.abs(reset.xmin - before.xmin) < 1e-9 && Math.abs(reset.xmax - before.xmax) < 1e-9, 'double-click resets the zoom', JSON.stringify([reset.xmin, reset.xmax]));
+    await page.mouse.move(0, 0);
+
     // 4. The time slider moves the 3D view (canvas pixels differ) and the plots' time marker.
     const canvas3d = page.locator('#view3d canvas');
     const shot0 = await canvas3d.screenshot();
@@ -139,6 +239,47 @@ const exitCode = await (async () => {
     check(played > 0, `Play advances the time (frame ${played})`);
     await page.evaluate((i) => window.seatsimReport.setFrame(i), frame);
 
+    // 4b. Side, Front and Top views each show the scene differently.
+    const viewShots = {};
+    for (const v of ['side', 'front', 'top']) {
+      await page.click(`button[data-view="${v}"]`);
+      await page.waitForTimeout(100);
+      viewShots[v] = await canvas3d.screenshot();
+    }
+    const differs = async (a, b) => page.evaluate(async ([x, y]) => {
+      const load = (src) => new Promise((ok, ko) => { const im = new Image(); im.onload = () => ok(im); im.onerror = ko; im.src = src; });
+      const [ia, ib] = await Promise.all([load(x), load(y)]);
+      const px = (im) => { const c = document.createElement('canvas'); c.width = im.width; c.height = im.height; const g = c.getContext('2d'); g.drawImage(im, 0, 0); return g.getImageData(0, 0, c.width, c.height).data; };
+      const da = px(ia); const db = px(ib);
+      let changed = 0;
+      for (let i = 0; i < da.length; i += 4) if (Math.abs(da[i] - db[i]) + Math.abs(da[i + 1] - db[i + 1]) + Math.abs(da[i + 2] - db[i + 2]) > 30) ++changed;
+      return changed;
+    }, [`data:image/png;base64,${a.toString('base64')}`, `data:image/png;base64,${b.toString('base64')}`]);
+    const sf = await differs(viewShots.side, viewShots.front); const st = await differs(viewShots.side, viewShots.top); const ft = await differs(viewShots.front, viewShots.top);
+    check(sf > 2000 && st > 2000 && ft > 2000, 'Side, Front and Top views differ', `changed pixels side/front ${sf}, side/top ${st}, front/top ${ft}`);
+    await page.click('button[data-view="side"]');
+
+    // 4c. Belts coloured by tension (the colour changes as the tension does), the head path traced
+    // up to the current time, contact events shown from their first time on.
+    const scene = await page.evaluate(() => {
+      const r = window.seatsimReport; const out = [];
+      for (let k = 0; k <= 10; ++k) { const i = Math.round((k / 10) * (r.rows - 1)); r.setFrame(i); out.push({ i, ...r.view() }); }
+      return out;
+    });
+    const belts = scene[0].belts.map((b) => b.name);
+    for (const name of belts) {
+      const colours = new Set(scene.map((sv) => sv.belts.find((b) => b.name === name).colour));
+      check(colours.size >= 3, `belt ${name} coloured by its tension (${colours.size} colours over the run)`, [...colours].join(','));
+    }
+    check(scene.every((sv) => sv.headTraced === sv.i + 1), 'head path traced up to the current time', scene.map((sv) => `${sv.i}:${sv.headTraced}`).join(' '));
+    const placed = (summary.contacts ?? []).filter((c) => Array.isArray(c.point_m));
+    const last = scene[scene.length - 1];
+    check(last.contacts === placed.length && last.contactsShown === placed.length,
+      `contact events marked (${placed.length} of summary.json shown at the end)`, JSON.stringify({ contacts: last.contacts, shown: last.contactsShown }));
+    check(scene.every((sv) => sv.contactsShown === placed.filter((c) => (c.t_first_s ?? 0) <= sv.t).length),
+      'each contact is marked from its first time on', scene.map((sv) => `${sv.t}:${sv.contactsShown}`).join(' '));
+    await page.evaluate((i) => window.seatsimReport.setFrame(i), frame);
+
     // 5. The tables show summary.json's numbers (4 significant figures: relative 1e-3).
     const close = (shown, value) => {
       if (value === null || value === undefined) return shown === '—';
@@ -147,22 +288,31 @@ const exitCode = await (async () => {
     };
     const readTables = () => page.evaluate(() => ({
       injury: Object.fromEntries([...document.querySelectorAll('#injury-table tr[data-injury-key]')].map((r) => [r.dataset.injuryKey, r.querySelector('td.value').textContent])),
-      checks: [...document.querySelectorAll('#checks-table tr[data-check-index]')].map((r) => ({
+      checks: [...document.querySelectorAll('table.checks')].map((t) => ({ rule: t.dataset.rule, rows: [...t.querySelectorAll('tr[data-check-index]')].map((r) => ({
         value: r.querySelector('[data-field=value]').textContent, limit: r.querySelector('[data-field=limit]').textContent,
         margin: r.querySelector('[data-field=margin]').textContent, verdict: r.querySelector('.verdict').textContent,
-      })),
+      })) })),
       peaks: Object.fromEntries([...document.querySelectorAll('#peaks-table tr[data-peak]')].map((r) => [r.dataset.peak, [...r.querySelectorAll('td.num')].map((c) => c.textContent)])),
     }));
     const cells = await readTables();
     const inj = summary.injury ?? {};
     check(Object.keys(cells.injury).length === Object.keys(inj).length, `injury table has the ${Object.keys(inj).length} figures of summary.json`, Object.keys(cells.injury).join(','));
     for (const [k, v] of Object.entries(inj)) check(close(cells.injury[k], v), `injury ${k} shown as in summary.json`, `page ${cells.injury[k]}, summary ${v}`);
-    const rows = summary.checks?.rows ?? [];
-    check(cells.checks.length === rows.length, `checks table has ${rows.length} rows`);
-    rows.forEach((r, i) => {
-      const c = cells.checks[i] ?? {};
-      check(close(c.value, r.value) && close(c.limit, r.limit) && (r.margin === undefined || close(c.margin, r.margin)) && c.verdict === (r.pass ? 'PASS' : 'FAIL'),
-        `check "${r.criterion}" shown as in summary.json`, JSON.stringify(c));
+    // summary.json checks: one {rule, rows} table, or checks.<rule> as `seatsim check` writes.
+    const tables = Array.isArray(summary.checks?.rows) ? [summary.checks]
+      : Object.entries(summary.checks ?? {}).filter(([, t]) => Array.isArray(t?.rows)).map(([rule, t]) => ({ rule, ...t }));
+    const verdicts = { pass: 'PASS', fail: 'FAIL', not_applicable: 'n/a', missing: 'missing' };
+    const same = (shown, v) => (typeof v === 'boolean' ? shown === (v ? 'yes' : 'no') : close(shown, v));
+    check(cells.checks.length === tables.length, `page shows the ${tables.length} check tables of summary.json`, cells.checks.map((t) => t.rule).join(','));
+    tables.forEach((t, k) => {
+      const shownRows = cells.checks[k]?.rows ?? [];
+      check(shownRows.length === t.rows.length && (cells.checks[k]?.rule ?? '') === (t.rule ?? ''), `checks table ${t.rule} has ${t.rows.length} rows`);
+      t.rows.forEach((r, i) => {
+        const c = shownRows[i] ?? {};
+        const verdict = r.status ? verdicts[r.status] : (r.pass ? 'PASS' : 'FAIL');
+        check(same(c.value, r.value) && same(c.limit, r.limit) && (r.margin === undefined || close(c.margin, r.margin)) && c.verdict === verdict,
+          `check ${t.rule ?? ''} "${r.criterion}" shown as in summary.json (${verdict})`, JSON.stringify(c));
+      });
     });
     for (const [seg, p] of Object.entries(summary.peaks ?? {})) {
       if (seg === 'cfc') continue;

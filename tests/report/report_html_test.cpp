@@ -103,10 +103,10 @@ TEST(ReportHtml, PageHoldsBundleAndDataAndNoStrayScriptEnd) {
   EXPECT_NE(html.find(report_bundle_css()), std::string::npos);
   EXPECT_NE(html.find("\"hic\":414.646"), std::string::npos);
   EXPECT_NE(html.find("<title>seatsim &#8212; a &lt;/script&gt; case &amp; &lt;b&gt;</title>"), std::string::npos);
-  // Exactly the four script elements of the page close: three data blocks and the bundle.
+  // Exactly the five script elements of the page close: four data blocks and the bundle.
   std::size_t closes = 0;
   for (auto at = html.find("</script"); at != std::string::npos; at = html.find("</script", at + 1)) ++closes;
-  EXPECT_EQ(closes, 4u);
+  EXPECT_EQ(closes, 5u);
 }
 
 TEST(ReportHtml, SummaryKeepsTheWritersKeyOrder) {

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "injury/certification_limits.hpp"
 #include "report/report_error.hpp"
 #include "report/report_html.hpp"
 
@@ -121,6 +122,24 @@ TEST_F(RunFolder, ContractViolationsNameTheKeyPath) {
   model["belts"]["anchors"]["A1"] = {0.0, 1.0};
   spit(dir_ / "model.json", model.dump());
   EXPECT_TRUE(Contains(error_of(), "belts.anchors.A1: is [0.0,1.0], expected a list of 3 numbers"));
+}
+
+// `seatsim check DIR --rule R` stores summary.json checks.<R> (rows with flags as true/false);
+// the page is then rebuilt from that summary (the real producer's shape, not a hand-made one).
+TEST_F(RunFolder, ReportsTheChecksSeatsimCheckWrites) {
+  auto summary = nlohmann::json::parse(slurp(dir_ / "summary.json"));
+  summary.erase("checks");
+  summary["restraint"]["lap_belt_on_pelvis"] = true;
+  summary["checks"]["14cfr25.562"] = to_json(check_certification(summary, "14cfr25.562"));
+  summary["checks"]["14cfr23.562"] = to_json(check_certification(summary, "14cfr23.562"));
+  spit(dir_ / "summary.json", summary.dump(2));
+  EXPECT_EQ(error_of(), "(no error)");
+  summary["checks"]["14cfr23.562"]["rows"][0]["value"] = "high";
+  spit(dir_ / "summary.json", summary.dump(2));
+  EXPECT_TRUE(Contains(error_of(), "checks.14cfr23.562.rows[0].value: is a string, expected a number, true/false or null"));
+  summary["checks"]["14cfr23.562"].erase("rows");
+  spit(dir_ / "summary.json", summary.dump(2));
+  EXPECT_TRUE(Contains(error_of(), "checks.14cfr23.562.rows: missing"));
 }
 
 TEST_F(RunFolder, FailedRebuildLeavesThePreviousReport) {

@@ -13,6 +13,7 @@ const kSpeeds = [0.01, 0.02, 0.05, 0.1, 0.25, 1]; // playback speed, simulated s
 function start() {
   const summary = readJsonBlock('seatsim-summary') ?? {};
   const model = readJsonBlock('seatsim-model') ?? {};
+  const limits = readJsonBlock('seatsim-limits') ?? {};
   const ch = decodeChannels(readJsonBlock('seatsim-channels'));
   const time = ch.col.get('time_s');
   const app = document.getElementById('app');
@@ -44,7 +45,7 @@ function start() {
   let frame = 0;
   const view = new View3D(ch, summary, model);
   let viewError = null;
-  const plots = new Plots(ch, summary, model, (i) => setFrame(i));
+  const plots = new Plots(ch, summary, model, limits, (i) => setFrame(i));
   const missing = plots.build(plotBox);
   try {
     view.build(viewBox);
@@ -57,7 +58,7 @@ function start() {
     legend.append(
       el('span', { class: 'key' }, ['belt tension ', el('span', { class: 'ramp' }), ` 0 … ${formatNumber(view.maxTension)} N`]),
       el('span', { class: 'key' }, ['head path ', el('span', { class: 'swatch head' })]),
-      el('span', { class: 'key' }, ['contact with the cabin ', el('span', { class: 'swatch contact' })]),
+      el('span', { class: 'key' }, ['contact event (seat, floor, cabin) ', el('span', { class: 'swatch contact' })]),
       el('span', { class: 'key', text: 'drag to rotate, wheel to zoom, right-drag to pan' }));
   }
 
@@ -103,6 +104,8 @@ function start() {
     plots: plots.plots.map((p) => ({ id: p.id, title: p.title, unit: p.unit, names: p.names })),
     setFrame,
     get frame() { return frame; },
+    plotScale: (id) => plots.scale(id),
+    view: () => (viewError ? null : view.state()),
   };
 }
 

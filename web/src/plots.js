@@ -12,12 +12,6 @@ const kPalette = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#17bec
 const kSegments = ['pelvis', 'chest', 'neck', 'head', 'upper_arm_l', 'upper_arm_r', 'forearm_l', 'forearm_r',
   'thigh_l', 'thigh_r', 'leg_l', 'leg_r'];
 
-// 14 CFR 25.562(c)(7) (and 23/27/29.562(c)(7)): compressive load between pelvis and lumbar
-// column at most 1,500 lbf = 6,672 N (criteria.md §4.3). Used only when the run names a rule
-// and its checks hold no lumbar row with its own limit.
-const kLumbarLimitN = 6672;
-const kLumbarParagraph = '14 CFR 25.562(c)(7)';
-
 function listed(...names) { return (ch) => names.filter((n) => ch.col.has(n)); }
 function matching(re, exclude = () => false) { return (ch) => ch.names.filter((n) => n !== 'time_s' && re.test(n) && !exclude(n)); }
 function accel(seg) { return listed(`${seg}_ax_g`, `${seg}_ay_g`, `${seg}_az_g`, `${seg}_ar_g`); }
@@ -42,9 +36,11 @@ const kGroups = [
   { id: 'femur', title: 'Femur axial load', pick: matching(/^femur_[lr]_f[xyz]_N$/), expect: 'femur_l_fz_N …' },
   { id: 'joint_angles', title: 'Joint rotation from the initial posture', computed: 'joints', expect: 'segment quaternions and model joints' },
   { id: 'segment_pitch', title: 'Segment pitch (aircraft axes)', pick: (ch) => kSegments.map((s) => `${s}_pitch_deg`).filter((n) => ch.col.has(n)), expect: 'pelvis_pitch_deg …' },
-  { id: 'seat_ea', title: 'Seat energy absorber', pick: listed('seat_ea_stroke_m', 'seat_ea_force_N'), expect: 'seat_ea_stroke_m, seat_ea_force_N' },
-  { id: 'seat_deflection', title: 'Seat deflections', pick: matching(/^seat_.*_m$/, (n) => n === 'seat_ea_stroke_m'), expect: 'seat_<point>_…_m' },
-  { id: 'floor_reactions', title: 'Floor reactions', pick: matching(/^floor_.+_(N|N_m)$/, (n) => kCushionNames.includes(n)), expect: 'floor_<attachment>_fx_N …' },
+  // The deformable seat's channels (docs/report.md): drawn whenever a run writes them, whatever
+  // its nodes and attachments are called; absent otherwise.
+  { id: 'seat_ea', title: 'Seat energy absorber', pick: matching(/^(seat_)?ea_.+/), expect: 'ea_stroke_m, ea_load_N, ea_energy_J' },
+  { id: 'seat_deflection', title: 'Seat deflections', pick: matching(/^seat_.+_m$/, (n) => n === 'seat_ea_stroke_m'), expect: 'seat_<node>_d{x,y,z}_m' },
+  { id: 'floor_reactions', title: 'Floor reactions', pick: matching(/^floor_.+_(N|N_m)$/, (n) => kCushionNames.includes(n)), expect: 'floor_reaction_<n>_{F,M}{x,y,z}_{N,N_m}' },
 ];
 
 // Relative rotation angle (deg) of each model joint, child relative to parent, measured from the
@@ -79,11 +75,13 @@ function jointRotations(ch, model) {
   return out;
 }
 
-function lumbarLimit(summary) {
-  const row = (summary.checks?.rows ?? []).find((r) => /lumbar/i.test(r.criterion ?? ''));
-  if (row && typeof row.limit === 'number') return { value: row.limit, paragraph: row.paragraph ?? summary.checks.rule ?? '' };
-  if (summary.checks?.rule) return { value: kLumbarLimitN, paragraph: kLumbarParagraph };
-  return null;
+// The lumbar compression limit the C++ side embeds (src/report/rule_checks.cpp): the limit of
+// the run's lumbar check row, else the 14 CFR 25.562 value of seatsim's certification table as
+// a reference line (the 1,500 lbf of criteria.md §4.3, the same in Parts 23, 25, 27 and 29).
+function lumbarLimit(limits) {
+  const l = limits?.lumbar_compression;
+  if (!l || typeof l.limit_N !== 'number') return null;
+  return { value: l.limit_N, paragraph: l.paragraph ?? '', reference: !l.from_checks };
 }
 
 // Draws the HIC window (hic_t1_s .. hic_t2_s) as a shaded band under the curves.
@@ -121,15 +119,16 @@ function limitLineHook(limit) {
     u.ctx.textAlign = 'left';
     u.ctx.textBaseline = 'alphabetic';
     u.ctx.font = `${Math.round(11 * devicePixelRatio)}px sans-serif`;
-    u.ctx.fillText(`compression limit ${formatNumber(limit.value)} N (${limit.paragraph})`, left + 6, y - 4 * devicePixelRatio);
+    u.ctx.fillText(`compression limit ${formatNumber(limit.value)} N (${limit.paragraph}${limit.reference ? '; reference, run not checked' : ''})`, left + 6, y - 4 * devicePixelRatio);
     u.ctx.restore();
   };
 }
 
 export class Plots {
-  constructor(ch, summary, model, onPickTime) {
+  constructor(ch, summary, model, limits, onPickTime) {
     this.ch = ch;
     this.summary = summary;
+    this.limits = limits;
     this.model = model;
     this.onPickTime = onPickTime;
     this.plots = []; // {title, unit, names, u, marker}
@@ -192,7 +191,7 @@ export class Plots {
       }
     }
     if (group?.lumbarLimit && unit === 'N') {
-      const lim = lumbarLimit(this.summary);
+      const lim = lumbarLimit(this.limits);
       if (lim) {
         hooks.draw.push(limitLineHook(lim));
         yRange = (u, min, max) => [Math.min(min, -1.1 * lim.value), Math.max(max, 0)];
@@ -250,6 +249,17 @@ export class Plots {
     };
     select.addEventListener('change', () => show(select.value));
     show(rest[0]);
+  }
+
+  // The axis ranges of a plot and the range of its data (for the browser test).
+  scale(id) {
+    const p = this.plots.find((x) => x.id === id);
+    if (!p) return null;
+    let lo = Infinity; let hi = -Infinity;
+    for (const s of p.u.data.slice(1)) for (const v of s) if (v !== null) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+    const { x, y } = p.u.scales;
+    const { left, top, width, height } = p.u.bbox; // canvas pixels
+    return { xmin: x.min, xmax: x.max, ymin: y.min, ymax: y.max, dataMin: lo, dataMax: hi, bbox: { left, top, width, height } };
   }
 
   setTimeIndex(i) {

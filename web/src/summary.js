@@ -71,7 +71,7 @@ function configuration(summary, model, ch) {
   const occ = model.occupant ?? {};
   const occupant = summary.occupant !== undefined ? describeValue(summary.occupant)
     : `${occ.type ? `${occ.type}, ` : ''}${formatNumber(typeof occ.mass_kg === 'number' ? occ.mass_kg : mass)} kg, ${segs.length} segments, ${nSurf} contact surfaces`;
-  const seat = summary.seat !== undefined ? describeValue(summary.seat)
+  const seat = typeof summary.seat === 'string' ? summary.seat
     : model.seat ? `${model.seat.type ?? 'seat'}; planes ${(model.seat.planes ?? []).map((p) => p.name).join(', ') || 'none'}`
       : 'no seat in model.json';
   const belts = model.belts;
@@ -90,21 +90,45 @@ function configuration(summary, model, ch) {
   ]));
 }
 
-function checksTable(checks) {
-  const rows = (checks.rows ?? []).map((r, i) => el('tr', { class: r.pass ? 'pass' : 'fail', 'data-check-index': String(i) }, [
-    el('td', { text: r.criterion ?? '' }),
-    numCell(r.value, { 'data-field': 'value', 'data-criterion': r.criterion ?? '' }),
-    numCell(r.limit, { 'data-field': 'limit' }),
-    el('td', { text: r.unit ?? '' }),
-    numCell(r.margin, { 'data-field': 'margin' }),
-    el('td', { class: 'verdict', text: r.pass ? 'PASS' : 'FAIL' }),
-    el('td', { text: r.paragraph ?? '' }),
-  ]));
-  const all = (checks.rows ?? []).every((r) => r.pass);
+// The check tables of summary.json: `seatsim check DIR --rule R` stores checks.<R> = {rule,
+// overall, rows}; a single {rule, rows} table is read too (src/report/rule_checks.cpp).
+export function ruleTables(checks) {
+  if (!checks || typeof checks !== 'object') return [];
+  if (Array.isArray(checks.rows)) return [checks];
+  return Object.entries(checks).filter(([, t]) => t && Array.isArray(t.rows)).map(([rule, t]) => ({ rule, ...t }));
+}
+
+const kVerdicts = { pass: 'PASS', fail: 'FAIL', not_applicable: 'n/a', missing: 'missing' };
+
+// A value or limit of a checks row: a number, a flag (true/false: the condition holds or not),
+// or null (the run has no such figure).
+function checkCell(v, attrs) {
+  if (typeof v === 'boolean') return el('td', { ...attrs, text: v ? 'yes' : 'no' });
+  return numCell(v, attrs);
+}
+
+function checksTable(tbl, index) {
+  const rows = tbl.rows.map((r, i) => {
+    const verdict = r.status ? (kVerdicts[r.status] ?? r.status) : (r.pass ? 'PASS' : 'FAIL');
+    return el('tr', { class: r.status ?? (r.pass ? 'pass' : 'fail'), 'data-check-index': String(i) }, [
+      el('td', { text: r.criterion ?? '' }),
+      checkCell(r.value, { 'data-field': 'value', 'data-criterion': r.criterion ?? '' }),
+      checkCell(r.limit, { 'data-field': 'limit' }),
+      el('td', { text: r.unit === 'flag' ? '' : (r.unit ?? '') }),
+      numCell(r.margin, { 'data-field': 'margin' }),
+      el('td', { class: 'verdict', text: verdict }),
+      el('td', { text: r.paragraph ?? '' }),
+    ]);
+  });
+  const failed = tbl.rows.some((r) => (r.status ? r.status === 'fail' : !r.pass));
+  const incomplete = tbl.rows.some((r) => r.status === 'missing');
+  const overall = tbl.overall ?? (failed ? 'fail' : 'pass');
+  const text = overall === 'pass' ? 'All criteria met' : overall === 'fail' ? 'Criteria not met'
+    : `${failed ? 'Criteria not met' : 'No criterion failed'}${incomplete ? '; some figures are missing' : ''}`;
   return [
-    el('p', { class: all ? 'verdict-line pass' : 'verdict-line fail',
-      text: `${all ? 'All criteria met' : 'Criteria not met'} against ${checks.rule ?? 'the rule given'}` }),
-    table(['Criterion', 'Value', 'Limit', 'Unit', 'Margin', 'Result', 'Paragraph'], rows, { id: 'checks-table', class: 'data' }),
+    el('p', { class: overall === 'pass' ? 'verdict-line pass' : 'verdict-line fail', text: `${text} against ${tbl.rule ?? 'the rule given'}` }),
+    table(['Criterion', 'Value', 'Limit', 'Unit', 'Margin', 'Result', 'Paragraph'], rows,
+      { id: index === 0 ? 'checks-table' : `checks-table-${index}`, class: 'data checks', 'data-rule': tbl.rule ?? '' }),
   ];
 }
 
@@ -117,8 +141,9 @@ function injuryUnit(key) {
 
 function injurySection(summary) {
   const out = [];
-  if (summary.checks) out.push(...checksTable(summary.checks));
-  else out.push(note('No certification rule was given for this run: values only, no pass/fail.'));
+  const tables = ruleTables(summary.checks);
+  tables.forEach((t, i) => out.push(...checksTable(t, i)));
+  if (!tables.length) out.push(note('No certification rule was given for this run: values only, no pass/fail (seatsim check DIR --rule 14cfr25.562 adds it).'));
   const inj = summary.injury ?? {};
   const keys = Object.keys(inj);
   if (keys.length) {
@@ -157,15 +182,23 @@ function peaksSection(summary) {
 function contactsSection(summary) {
   const list = summary.contacts;
   if (!list || !list.length) {
-    return section('contacts', 'Contacts with the cabin', note(list ? 'No contact with the cabin planes.' : 'summary.json lists no contact events for this run.'));
+    return section('contacts', 'Contact events', note(list ? 'No contact event in this run.' : 'summary.json lists no contact events for this run.'));
   }
-  return section('contacts', 'Contacts with the cabin', table(
+  return section('contacts', 'Contact events (seat pan, back, floor and cabin planes)', table(
     ['Surface', 'Plane', 'First contact (s)', 'Normal velocity (m/s)', 'Peak force (N)', 'Point (m, aircraft axes)'],
     list.map((c) => el('tr', {}, [
-      el('td', { text: c.segment_surface ?? '' }), el('td', { text: c.plane ?? '' }), numCell(c.t_first_s),
+      el('td', { text: c.surface ?? c.segment_surface ?? '' }), el('td', { text: c.plane ?? '' }), numCell(c.t_first_s),
       numCell(c.normal_velocity_m_s), numCell(c.peak_force_N),
       el('td', { class: 'num', text: (c.point_m ?? []).map(formatNumber).join(', ') }),
     ])), { id: 'contacts-table', class: 'data' }));
+}
+
+// summary.json `seat` (a deformable seat's results: peak floor reactions, stroke, hinge events),
+// shown as written, one line per key.
+function seatSection(summary) {
+  const seat = summary.seat;
+  if (!seat || typeof seat !== 'object') return null;
+  return section('seat-results', 'Seat structure', kv(Object.entries(seat).map(([k, v]) => [k, describeValue(v)])));
 }
 
 function runSection(summary, ch) {
@@ -215,9 +248,10 @@ export function renderSummary(summary, model, ch) {
     injurySection(summary),
     peaksSection(summary),
     configuration(summary, model, ch),
+    seatSection(summary),
     runSection(summary, ch),
     contactsSection(summary),
     warningsSection(summary),
     assumptionsSection(summary),
-  ];
+  ].filter(Boolean);
 }

@@ -297,6 +297,20 @@ export class View3D {
     this.render();
   }
 
+  // What the scene shows at the current frame (for the browser test and a curious user).
+  state() {
+    return {
+      frame: this.frame,
+      t: this.time[this.frame],
+      view: this.viewName,
+      belts: this.belts.map((b) => ({ name: b.name, colour: `#${b.material.color.getHexString()}`, pieces: b.pieces.length })),
+      contactsShown: this.contacts.filter((c) => c.mesh.visible).length,
+      contacts: this.contacts.length,
+      headTraced: this.headTrace ? this.headTrace.geometry.drawRange.count : 0,
+      segments: this.segments.length,
+    };
+  }
+
   render() {
     if (this.renderer && this.camera) this.renderer.render(this.scene, this.camera);
   }
