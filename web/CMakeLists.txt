@@ -45,18 +45,26 @@ if(SEATSIM_TESTS)
     target_link_libraries(seatsim_report_cli PRIVATE seatsim_report CLI11::CLI11)
     set(report_cli $<TARGET_FILE:seatsim_report_cli>)
   endif()
+  set(png_args "")
+  if(SEATSIM_REPORT_TEST_WITH_SEATSIM)
+    set(png_args --pngs ${PROJECT_BINARY_DIR}/out/cami-sled/plots)  # written by report.RunCamiSled
+  endif()
   add_test(NAME report.BrowserShowsRunData
            COMMAND ${SEATSIM_NODE} ${PROJECT_SOURCE_DIR}/tests/report/browser_test.mjs
                    --web ${web_dir} --cli ${report_cli} --input ${SEATSIM_REPORT_TEST_INPUT}
                    --partial ${PROJECT_SOURCE_DIR}/tests/report/fixtures/partial_run
-                   --work ${CMAKE_CURRENT_BINARY_DIR}/browser_test --chromium ${SEATSIM_CHROMIUM})
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/browser_test --chromium ${SEATSIM_CHROMIUM} ${png_args})
   set_tests_properties(report.BrowserShowsRunData PROPERTIES TIMEOUT 300)
   if(SEATSIM_REPORT_TEST_WITH_SEATSIM)
-    # The page under test is that of a real run of the default case.
+    # The page under test is that of a real run of the default case (with its PNG plots),
+    # checked against 14 CFR 25.562 by `seatsim check` so the page shows pass/fail.
     add_test(NAME report.RunCamiSled
              COMMAND $<TARGET_FILE:seatsim> run ${PROJECT_SOURCE_DIR}/cases/cami-sled.yaml
-                     -o ${PROJECT_BINARY_DIR}/out/cami-sled --quiet)
+                     -o ${PROJECT_BINARY_DIR}/out/cami-sled --quiet --plots png)
     set_tests_properties(report.RunCamiSled PROPERTIES FIXTURES_SETUP cami_run TIMEOUT 300)
-    set_tests_properties(report.BrowserShowsRunData PROPERTIES FIXTURES_REQUIRED cami_run)
+    add_test(NAME report.CheckCamiSled
+             COMMAND $<TARGET_FILE:seatsim> check ${PROJECT_BINARY_DIR}/out/cami-sled --rule 14cfr25.562)
+    set_tests_properties(report.CheckCamiSled PROPERTIES FIXTURES_REQUIRED cami_run FIXTURES_SETUP cami_checked)
+    set_tests_properties(report.BrowserShowsRunData PROPERTIES FIXTURES_REQUIRED "cami_run;cami_checked")
   endif()
 endif()

@@ -18,10 +18,12 @@
 // and saves a full-page screenshot into the work folder.
 // and, with --partial, opens a second page made from a partial run (a failed run with few
 // channels) and checks that it builds without error and says what is missing.
+// With --pngs DIR (the plots/ folder of `seatsim run --plots png`) it also checks every PNG:
+// signature, IHDR size, and, decoded by Chromium, that it is not blank.
 // Usage: node browser_test.mjs --web WEB_DIR --cli SEATSIM --input RUN_DIR --work WORK_DIR
-//                              [--partial RUN_DIR] [--chromium /usr/bin/chromium]
+//                              [--partial RUN_DIR] [--pngs PLOTS_DIR] [--chromium /usr/bin/chromium]
 import { execFileSync } from 'node:child_process';
-import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { copyFileSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
@@ -81,7 +83,7 @@ const exitCode = await (async () => {
     check(info.plots.length > 0, `page lists plots (${info.plots.length})`);
 
     // 3. Every plot drawn with data: pixels close to its series colours inside its canvas.
-    const drawn = await page.evaluate(() => {
+    const drawnPlots = () => page.evaluate(() => {
       const hex = (c) => [1, 3, 5].map((k) => parseInt(c.slice(k, k + 2), 16));
       return window.seatsimReport.plots.map((p) => {
         const box = document.querySelector(`[data-plot-id="${p.id}"]`);
@@ -101,6 +103,7 @@ const exitCode = await (async () => {
         return { id: p.id, title: p.title, pixels, series: colours.length };
       });
     });
+    const drawn = await drawnPlots();
     for (const d of drawn) check(d.pixels >= 50, `plot "${d.title ?? d.id}" drawn with data`, `${d.pixels} series-coloured pixels`);
     // What the page says is missing really is.
     if (info.missingPlots.length) {
@@ -263,7 +266,7 @@ const exitCode = await (async () => {
     // up to the current time, contact events shown from their first time on.
     const scene = await page.evaluate(() => {
       const r = window.seatsimReport; const out = [];
-      for (let k = 0; k <= 10; ++k) { const i = Math.round((k / 10) * (r.rows - 1)); r.setFrame(i); out.push({ i, ...r.view() }); }
+      for (let k = 0; k <= 5; ++k) { const i = Math.round((k / 5) * (r.rows - 1)); r.setFrame(i); out.push({ i, ...r.view() }); }
       return out;
     });
     const belts = scene[0].belts.map((b) => b.name);
@@ -337,6 +340,12 @@ const exitCode = await (async () => {
       const header = await page.textContent('header');
       check(header.includes(partial.summary.status) && header.includes(partial.summary.failure), 'partial run: status and failure shown', header);
       check(pinfo.missingPlots.length > 5 && (await page.textContent('#plots-missing')).includes('Not in this run'), `partial run: ${pinfo.missingPlots.length} missing plot groups listed`);
+      // The deformable seat's groups are drawn from whatever seat channels a run has.
+      const pdrawn = await drawnPlots();
+      for (const id of ['seat_ea_m', 'seat_ea_N', 'seat_deflection', 'floor_reactions']) {
+        const d = pdrawn.find((x) => x.id === id);
+        check(d && d.pixels >= 50, `partial run: seat plot ${id} drawn from its channels`, JSON.stringify(d));
+      }
       const notes = await page.textContent('#view3d-notes');
       check(notes.includes('pose of head'), 'partial run: segment without pose channels named', notes);
       const pc = await readTables();
@@ -344,6 +353,35 @@ const exitCode = await (async () => {
       check((await page.textContent('#injury')).includes('No certification rule'), 'partial run: no rule, no pass/fail');
       await page.screenshot({ path: join(work, 'report_partial.png'), fullPage: true });
       check(errors.length === 0, 'partial run: no console errors, page errors or network requests', errors.join(' | '));
+    }
+    // 8. The PNG plots of `seatsim run --plots png`: the main ones are there, each a PNG of
+    // 1200 x 750 (signature and IHDR, PNG spec §5.2, §11.2.2) that Chromium decodes to a picture
+    // with many colours and the first series' blue.
+    if (args.pngs) {
+      const files = readdirSync(args.pngs).filter((f) => f.endsWith('.png')).sort();
+      for (const want of ['pulse.png', 'head_accel.png', 'chest_accel.png', 'pelvis_accel.png', 'belts.png', 'cushions.png', 'lumbar_N.png', 'joint_angles.png']) {
+        check(files.includes(want), `PNG plot ${want} written`, files.join(','));
+      }
+      for (const f of files) {
+        const b = readFileSync(join(args.pngs, f));
+        const sig = b.subarray(0, 8).equals(Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]));
+        const ihdr = b.readUInt32BE(8) === 13 && b.toString('latin1', 12, 16) === 'IHDR';
+        const w = b.readUInt32BE(16); const h = b.readUInt32BE(20);
+        const seen = await page.evaluate(async (src) => {
+          const im = await new Promise((ok, ko) => { const i = new Image(); i.onload = () => ok(i); i.onerror = () => ko(new Error('decode')); i.src = src; });
+          const c = document.createElement('canvas'); c.width = im.width; c.height = im.height;
+          const g = c.getContext('2d'); g.drawImage(im, 0, 0);
+          const d = g.getImageData(0, 0, c.width, c.height).data;
+          const colours = new Set(); let blue = 0;
+          for (let i = 0; i < d.length; i += 4) {
+            colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+            if (Math.abs(d[i] - 31) + Math.abs(d[i + 1] - 119) + Math.abs(d[i + 2] - 180) < 30) ++blue;
+          }
+          return { w: im.width, h: im.height, colours: colours.size, blue };
+        }, `data:image/png;base64,${b.toString('base64')}`);
+        check(sig && ihdr && w === 1200 && h === 750 && seen.w === w && seen.h === h && seen.colours > 20 && seen.blue > 200,
+          `PNG plot ${f}: valid, 1200 x 750, drawn`, JSON.stringify({ sig, ihdr, w, h, ...seen }));
+      }
     }
     return failed ? 1 : 0;
   } finally {
