@@ -111,7 +111,7 @@ void draw_png_plot(const PlotSpec& spec, const std::vector<double>& time, const 
   plinit();
   pladv(0);
   plschr(0.0, 0.9);
-  plvpor(0.08, 0.74, 0.11, 0.86);
+  plvpor(0.10, 0.74, 0.11, 0.86);
   plwind(x.lo, x.hi, y.lo, y.hi);
 
   if (spec.band) {  // HIC window, under the grid and the curves
@@ -162,7 +162,15 @@ void draw_png_plot(const PlotSpec& spec, const std::vector<double>& time, const 
   }
   plschr(0.0, 0.9);
   plcol0(kInk);
-  pllab("time (s)", escaped(spec.y_label).c_str(), "");
+  // The y label clear of the widest tick label (digits are about 0.6 character heights wide).
+  std::size_t widest = 1;
+  for (double v = y.lo; v <= y.hi + 0.5 * y.step; v += y.step) {
+    char buf[32];
+    tick_label(PL_Y_AXIS, v, buf, sizeof buf, nullptr);
+    widest = std::max(widest, std::strlen(buf));
+  }
+  pllab("time (s)", "", "");
+  plmtex("l", 1.6 + 0.62 * static_cast<double>(widest), 0.5, 0.5, escaped(spec.y_label).c_str());
   plmtex("t", 1.2, 0.0, 0.0, escaped(spec.title).c_str());
   plschr(0.0, 0.7);
   plmtex("t", 3.4, 0.0, 0.0, escaped(heading).c_str());
