@@ -67,6 +67,7 @@ seatsim_module(io        DEPS seatsim_units seatsim_math yaml-cpp nlohmann_json:
 seatsim_module(sim       DEPS seatsim_io seatsim_crash seatsim_occupant seatsim_dynamics seatsim_integrate
                               seatsim_contact seatsim_restraint seatsim_injury seatsim_report)
 target_include_directories(seatsim_io PUBLIC ${PROJECT_BINARY_DIR}/generated)
+include(src/sweep/sweep.cmake)  # seatsim_module(sweep ...) with MPI
 
 # seatsim_core: all physics and I/O in one target for the CLI, the tests and the benches.
 get_property(_mods GLOBAL PROPERTY SEATSIM_MODULES)

@@ -13,12 +13,14 @@ endif()
 
 file(GLOB_RECURSE web_srcs CONFIGURE_DEPENDS ${web_dir}/src/*.js ${web_dir}/src/*.css)
 set(bundle_cpp ${CMAKE_CURRENT_BINARY_DIR}/report_bundle.cpp)
+set(sweep_bundle_cpp ${CMAKE_CURRENT_BINARY_DIR}/sweep_bundle.cpp)  # the sweep report (src/sweep.js)
 add_custom_command(
-  OUTPUT ${bundle_cpp}
+  OUTPUT ${bundle_cpp} ${sweep_bundle_cpp}
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/report_bundle.js ${CMAKE_CURRENT_BINARY_DIR}/report_bundle.css
+             ${CMAKE_CURRENT_BINARY_DIR}/sweep_bundle.js ${CMAKE_CURRENT_BINARY_DIR}/sweep_bundle.css
   COMMAND ${SEATSIM_NODE} ${web_dir}/build.mjs ${CMAKE_CURRENT_BINARY_DIR}
   # build.mjs leaves an unchanged file alone; touch so the rule is not rerun every build.
-  COMMAND ${CMAKE_COMMAND} -E touch_nocreate ${bundle_cpp}
+  COMMAND ${CMAKE_COMMAND} -E touch_nocreate ${bundle_cpp} ${sweep_bundle_cpp}
   WORKING_DIRECTORY ${web_dir}
   DEPENDS ${web_srcs} ${web_dir}/build.mjs ${web_dir}/package-lock.json ${web_stamp}
   COMMENT "Bundling the report front end (esbuild, minified)"
@@ -26,6 +28,9 @@ add_custom_command(
 add_library(seatsim_report_bundle STATIC ${bundle_cpp})
 target_include_directories(seatsim_report_bundle PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(seatsim_report PUBLIC seatsim_report_bundle)
+add_library(seatsim_sweep_bundle STATIC ${sweep_bundle_cpp})
+target_include_directories(seatsim_sweep_bundle PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(seatsim_sweep PUBLIC seatsim_sweep_bundle)
 
 if(SEATSIM_TESTS)
   enable_testing()

@@ -1,5 +1,6 @@
-// Bundles the report front end (src/main.js with uPlot, three.js and the CSS) with esbuild,
-// minified, and writes into OUTDIR:
+// Bundles the report front end (src/main.js with uPlot, three.js and the CSS) and the sweep
+// report (src/sweep.js with uPlot) with esbuild, minified, and writes into OUTDIR (and the same
+// for sweep_bundle.*):
 //   report_bundle.js, report_bundle.css  the bundle (for looking at)
 //   report_bundle.cpp                    the same bytes as C++ string chunks, compiled into
 //                                        seatsim_report so the binary needs no file at run time
@@ -17,58 +18,61 @@ if (!outDir) {
 }
 mkdirSync(outDir, { recursive: true });
 
-const result = await esbuild.build({
-  entryPoints: [join(here, 'src', 'main.js')],
-  bundle: true,
-  minify: true,
-  format: 'iife',
-  target: ['es2020'],
-  charset: 'ascii', // pure ASCII output: safe in a C++ raw string and in any HTML encoding
-  legalComments: 'eof', // keeps the MIT notices of three.js and uPlot in the bundle
-  write: false,
-  outdir: outDir,
-  entryNames: 'report_bundle',
-  logLevel: 'warning',
-});
+// One entry point -> BASE.js, BASE.css and BASE.cpp (functions BASE_js(), BASE_css() declared in
+// HEADER; LIBS the bundled packages whose licences are appended, NOTICE their credit line): the run report (main.js) and the sweep report (sweep.js) are built the same way.
+async function bundle(entry, base, header, libs, notice) {
+  const result = await esbuild.build({
+    entryPoints: [join(here, 'src', entry)],
+    bundle: true,
+    minify: true,
+    format: 'iife',
+    target: ['es2020'],
+    charset: 'ascii', // pure ASCII output: safe in a C++ raw string and in any HTML encoding
+    legalComments: 'eof', // keeps the MIT notices of three.js and uPlot in the bundle
+    write: false,
+    outdir: outDir,
+    entryNames: base,
+    logLevel: 'warning',
+  });
 
-let js = '';
-let css = '';
-for (const f of result.outputFiles) {
-  if (f.path.endsWith('.js')) js = f.text;
-  else if (f.path.endsWith('.css')) css = f.text;
-}
-if (!js || !css) throw new Error('esbuild produced no JS or no CSS output');
+  let js = '';
+  let css = '';
+  for (const f of result.outputFiles) {
+    if (f.path.endsWith('.js')) js = f.text;
+    else if (f.path.endsWith('.css')) css = f.text;
+  }
+  if (!js || !css) throw new Error('esbuild produced no JS or no CSS output');
 
-// The MIT licences of the bundled libraries ask for their notices in every copy: append them
-// whole (uPlot's own header comment is not a legal comment, so esbuild would drop it).
-const licences = ['uplot', 'three'].map((p) => {
-  const text = readFileSync(join(here, 'node_modules', p, 'LICENSE'), 'utf8').replace(/\u00a9/g, '(c)');
-  if (text.includes('*/')) throw new Error(`${p} LICENSE text contains a comment end`);
-  return `${p} (${JSON.parse(readFileSync(join(here, 'node_modules', p, 'package.json'), 'utf8')).version}):\n${text.trim()}`;
-});
-js += `\n/*! Licences of the libraries bundled in this file\n\n${licences.join('\n\n')}\n*/\n`;
+  // The MIT licences of the bundled libraries ask for their notices in every copy: append them
+  // whole (uPlot's own header comment is not a legal comment, so esbuild would drop it).
+  const licences = libs.map((p) => {
+    const text = readFileSync(join(here, 'node_modules', p, 'LICENSE'), 'utf8').replace(/\u00a9/g, '(c)');
+    if (text.includes('*/')) throw new Error(`${p} LICENSE text contains a comment end`);
+    return `${p} (${JSON.parse(readFileSync(join(here, 'node_modules', p, 'package.json'), 'utf8')).version}):\n${text.trim()}`;
+  });
+  js += `\n/*! Licences of the libraries bundled in this file\n\n${licences.join('\n\n')}\n*/\n`;
 
-// The bundle goes inline into <script> and <style>: it must not close them early.
-for (const [name, text, closer] of [['JS', js, '</script'], ['CSS', css, '</style']]) {
-  if (text.toLowerCase().includes(closer)) throw new Error(`${name} bundle contains "${closer}"`);
-  // Printable ASCII, tab and newline only, so the raw-string chunks below are exact.
-  const bad = text.search(/[^\x20-\x7e\n\t]/);
-  if (bad >= 0) throw new Error(`${name} bundle has a non-printable character at ${bad}`);
-}
+  // The bundle goes inline into <script> and <style>: it must not close them early.
+  for (const [name, text, closer] of [['JS', js, '</script'], ['CSS', css, '</style']]) {
+    if (text.toLowerCase().includes(closer)) throw new Error(`${name} bundle contains "${closer}"`);
+    // Printable ASCII, tab and newline only, so the raw-string chunks below are exact.
+    const bad = text.search(/[^\x20-\x7e\n\t]/);
+    if (bad >= 0) throw new Error(`${name} bundle has a non-printable character at ${bad}`);
+  }
 
-const kDelimiter = 'sseatsimb';
-const kChunk = 16000; // characters per literal, well inside every compiler's string limit
-function chunks(text) {
-  if (text.includes(`)${kDelimiter}"`)) throw new Error('bundle contains the raw-string delimiter');
-  const out = [];
-  for (let i = 0; i < text.length; i += kChunk) out.push(`R"${kDelimiter}(${text.slice(i, i + kChunk)})${kDelimiter}"`);
-  return out.join(',\n');
-}
+  const kDelimiter = 'sseatsimb';
+  const kChunk = 16000; // characters per literal, well inside every compiler's string limit
+  function chunks(text) {
+    if (text.includes(`)${kDelimiter}"`)) throw new Error('bundle contains the raw-string delimiter');
+    const out = [];
+    for (let i = 0; i < text.length; i += kChunk) out.push(`R"${kDelimiter}(${text.slice(i, i + kChunk)})${kDelimiter}"`);
+    return out.join(',\n');
+  }
 
-const cpp = `// Generated by web/build.mjs from web/src (esbuild, minified) -- do not edit.
-// Contains three.js (MIT, (c) three.js authors) and uPlot (MIT, (c) Leon Sorokin); their licence
+  const cpp = `// Generated by web/build.mjs from web/src (esbuild, minified) -- do not edit.
+// Contains ${notice}; their licence
 // comments are kept at the end of the JS text.
-#include "report/report_bundle.hpp"
+#include "${header}"
 
 #include <string>
 
@@ -87,24 +91,30 @@ std::string join_chunks(const char* const (&parts)[N]) {
 }
 }  // namespace
 
-const std::string& report_bundle_js() {
+const std::string& ${base}_js() {
   static const std::string text = join_chunks(kJsChunks);
   return text;
 }
 
-const std::string& report_bundle_css() {
+const std::string& ${base}_css() {
   static const std::string text = join_chunks(kCssChunks);
   return text;
 }
 }  // namespace seatsim
 `;
 
-// Write only when changed, so an unchanged bundle does not recompile the C++.
-function writeIfChanged(path, text) {
-  if (existsSync(path) && readFileSync(path, 'utf8') === text) return;
-  writeFileSync(path, text);
+  // Write only when changed, so an unchanged bundle does not recompile the C++.
+  function writeIfChanged(path, text) {
+    if (existsSync(path) && readFileSync(path, 'utf8') === text) return;
+    writeFileSync(path, text);
+  }
+  writeIfChanged(join(outDir, `${base}.js`), js);
+  writeIfChanged(join(outDir, `${base}.css`), css);
+  writeIfChanged(join(outDir, `${base}.cpp`), cpp);
+  console.log(`${base}: ${js.length} bytes JS, ${css.length} bytes CSS`);
 }
-writeIfChanged(join(outDir, 'report_bundle.js'), js);
-writeIfChanged(join(outDir, 'report_bundle.css'), css);
-writeIfChanged(join(outDir, 'report_bundle.cpp'), cpp);
-console.log(`report bundle: ${js.length} bytes JS, ${css.length} bytes CSS`);
+
+await bundle('main.js', 'report_bundle', 'report/report_bundle.hpp', ['uplot', 'three'],
+  'three.js (MIT, (c) three.js authors) and uPlot (MIT, (c) Leon Sorokin)');
+await bundle('sweep.js', 'sweep_bundle', 'sweep/sweep_bundle.hpp', ['uplot'],
+  'uPlot (MIT, (c) Leon Sorokin)');
