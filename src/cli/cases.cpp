@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "io/case.hpp"
+#include "sweep/sweep_spec.hpp"
 
 namespace seatsim::cli {
 
@@ -35,7 +36,12 @@ void add_cases_command(CLI::App& app) {
       try {
         desc = load_case(f).text("description");
       } catch (const CaseError&) {
-        desc = "(not a valid case for this version)";
+        // A sweep file (`seatsim sweep`, docs/sweep.md) is listed as one.
+        try {
+          desc = "sweep: " + load_sweep_spec(f).description;
+        } catch (const CaseError&) {
+          desc = "(not a valid case for this version)";
+        }
       }
       const auto nl = desc.find('\n');
       fmt::print("{:<28} {}\n", f.stem().string(), desc.substr(0, nl));

@@ -256,6 +256,7 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& label, co
   SweepSpec s;
   s.file = label;
   s.source_text = text;
+  if (doc["description"]) s.description = r.scalar(doc["description"], "description", "text");
   s.name = doc["name"] ? r.scalar(doc["name"], "name", "text") : std::filesystem::path(label).stem().string();
 
   // The base case, resolved against the sweep file's folder.

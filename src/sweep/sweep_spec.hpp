@@ -62,6 +62,7 @@ struct SweepParameter {
 struct SweepSpec {
   std::string file;                // the sweep file, as given
   std::string name;
+  std::string description;
   std::filesystem::path base_file; // resolved against the sweep file's folder
   std::string base_text;           // the base case's YAML text
   Case base;                       // the base case parsed (with `set:` applied)
