@@ -92,21 +92,26 @@ void run_sweep_command(const SweepArgs& a) {
   bool refuse = false;
   std::string refusal;
   if (root) {
-    const auto earlier = earlier_fingerprint(dir);
-    const bool has_rows = std::filesystem::is_directory(dir / "rows") && !std::filesystem::is_empty(dir / "rows");
-    if (has_rows && !a.resume) {
+    try {
+      const auto earlier = earlier_fingerprint(dir);
+      const bool has_rows = std::filesystem::is_directory(dir / "rows") && !std::filesystem::is_empty(dir / "rows");
+      if (has_rows && !a.resume) {
+        refuse = true;
+        refusal = fmt::format("seatsim sweep: {} holds runs of an earlier sweep; continue it with --resume or choose another -o", dir.string());
+      } else if (a.resume && earlier && *earlier != fingerprint) {
+        refuse = true;
+        refusal = fmt::format("seatsim sweep: --resume: {} holds a sweep of another sweep file or base case "
+                              "(fingerprint {}, this one {}); choose another -o", dir.string(), *earlier, fingerprint);
+      }
+      if (!refuse) {
+        std::filesystem::create_directories(dir / "rows");
+        for (std::size_t i = 0; i < spec.runs; ++i)
+          if (!std::filesystem::exists(row_path(dir, i))) todo.push_back(i);
+        write_sweep_outputs(spec, dir, "running");
+      }
+    } catch (const std::exception& e) {  // e.g. the folder cannot be created: every rank must hear of it
       refuse = true;
-      refusal = fmt::format("seatsim sweep: {} holds runs of an earlier sweep; continue it with --resume or choose another -o", dir.string());
-    } else if (a.resume && earlier && *earlier != fingerprint) {
-      refuse = true;
-      refusal = fmt::format("seatsim sweep: --resume: {} holds a sweep of another sweep file or base case "
-                            "(fingerprint {}, this one {}); choose another -o", dir.string(), *earlier, fingerprint);
-    }
-    if (!refuse) {
-      std::filesystem::create_directories(dir / "rows");
-      for (std::size_t i = 0; i < spec.runs; ++i)
-        if (!std::filesystem::exists(row_path(dir, i))) todo.push_back(i);
-      write_sweep_outputs(spec, dir, "running");
+      refusal = fmt::format("seatsim sweep: {}: {}", dir.string(), e.what());
     }
   }
   if (mpi && mpi->any(refuse)) refuse = true;
@@ -136,6 +141,8 @@ void run_sweep_command(const SweepArgs& a) {
     else if (root) run_variants_threaded(spec, variants, todo, opt);
   } catch (const std::exception& e) {
     fmt::print(stderr, "seatsim sweep: {}\n", e.what());
+    // The other ranks wait for rank 0: end them all rather than leave the job hanging.
+    if (mpi && mpi->size() > 1) mpi->abort(kExitInternal);
     throw CLI::RuntimeError(kExitInternal);
   }
   if (!root) return;

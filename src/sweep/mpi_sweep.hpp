@@ -21,6 +21,8 @@ class MpiSession {
   int size() const { return size_; }
   // True when any rank passed `local` true (MPI_Allreduce with logical or).
   bool any(bool local) const;
+  // MPI_Abort on MPI_COMM_WORLD: ends every rank (after an internal error on one of them).
+  [[noreturn]] void abort(int code) const;
 
  private:
   int rank_ = 0, size_ = 1;

@@ -62,7 +62,7 @@ nlohmann::ordered_json sweep_analysis(const SweepSpec& spec, const std::vector<S
   std::map<std::string, std::size_t> counts{{"completed", 0}, {"failed", 0}, {"error", 0}};
   for (const auto& r : rows) ++counts[r.status];
   a["counts"] = counts;
-  a["counts"]["not_run"] = spec.runs - rows.size();
+  a["counts"]["not_run"] = spec.runs > rows.size() ? spec.runs - rows.size() : 0;
   a["parameters"] = nlohmann::ordered_json::array();
   for (const auto& p : spec.parameters)
     a["parameters"].push_back({{"key", p.target.path}, {"column", p.column},
