@@ -64,4 +64,11 @@ if(SEATSIM_TESTS)
     set_tests_properties(report.RunCamiSled PROPERTIES FIXTURES_SETUP cami_run TIMEOUT 300)
     set_tests_properties(report.BrowserShowsRunData PROPERTIES FIXTURES_REQUIRED cami_run)
   endif()
+  # The sweep report (src/sweep, web/src/sweep.js) in the same browser, from a small real sweep.
+  add_test(NAME sweep.BrowserShowsSweep
+           COMMAND ${SEATSIM_NODE} ${PROJECT_SOURCE_DIR}/tests/sweep/browser_test.mjs
+                   --web ${web_dir} --cli $<TARGET_FILE:seatsim>
+                   --sweep ${PROJECT_SOURCE_DIR}/tests/sweep/data/short-grid.yaml
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/sweep_browser_test --chromium ${SEATSIM_CHROMIUM})
+  set_tests_properties(sweep.BrowserShowsSweep PROPERTIES TIMEOUT 300)
 endif()
