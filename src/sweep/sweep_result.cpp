@@ -33,8 +33,7 @@ namespace {
 bool ends_with(const std::string& s, const std::string& tail) { return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0; }
 bool starts_with(const std::string& s, const std::string& head) { return s.rfind(head, 0) == 0; }
 
-std::optional<double> number_at(const SweepRow& r, const std::map<std::string, nlohmann::json>& m, const std::string& key) {
-  (void)r;
+std::optional<double> number_at(const std::map<std::string, nlohmann::json>& m, const std::string& key) {
   const auto it = m.find(key);
   if (it == m.end() || !it->second.is_number()) return std::nullopt;
   return it->second.get<double>();
@@ -95,8 +94,8 @@ nlohmann::ordered_json sweep_analysis(const SweepSpec& spec, const std::vector<S
     for (const auto& p : spec.parameters) {
       std::vector<double> x, y;
       for (const SweepRow* r : done) {
-        const auto px = number_at(*r, r->parameters, p.column);
-        const auto cy = number_at(*r, r->results, c);
+        const auto px = number_at(r->parameters, p.column);
+        const auto cy = number_at(r->results, c);
         if (px && cy) {
           x.push_back(*px);
           y.push_back(*cy);
@@ -133,7 +132,7 @@ nlohmann::ordered_json sweep_analysis(const SweepSpec& spec, const std::vector<S
   for (const auto& c : criteria) {
     nlohmann::ordered_json col = nlohmann::ordered_json::array();
     for (const auto& r : rows) {
-      const auto v = number_at(r, r.results, c);
+      const auto v = number_at(r.results, c);
       col.push_back(v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr));
     }
     pts["criteria"].push_back(col);
