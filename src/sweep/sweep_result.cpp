@@ -108,7 +108,7 @@ nlohmann::ordered_json sweep_analysis(const SweepSpec& spec, const std::vector<S
     a["criteria"].push_back(cj);
   }
 
-  // The points, column-wise, all finished runs (the page greys the failed ones).
+  // The points, column-wise, all finished runs with their status (the page plots the completed ones).
   nlohmann::ordered_json pts;
   pts["index"] = nlohmann::ordered_json::array();
   pts["status"] = nlohmann::ordered_json::array();

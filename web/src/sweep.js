@@ -33,7 +33,9 @@ function scatter(box, data, ci, pi, width) {
   const xs = data.points.parameters[pi];
   const ys = data.points.criteria[ci];
   const idx = [];
-  for (let i = 0; i < xs.length; ++i) if (typeof xs[i] === 'number' && typeof ys[i] === 'number') idx.push(i);
+  // Completed runs only (as the correlations): a failed run's criteria cover only part of the crash.
+  const done = data.points.status;
+  for (let i = 0; i < xs.length; ++i) if (done[i] === 'completed' && typeof xs[i] === 'number' && typeof ys[i] === 'number') idx.push(i);
   idx.sort((a, b) => xs[a] - xs[b]);
   const x = idx.map((i) => xs[i]);
   const limit = c.limit;
@@ -95,7 +97,7 @@ function start() {
   const select = el('select', { id: 'criterion', 'aria-label': 'criterion' }, ranked.map((c) => el('option', { value: String(c.i), text: c.key })));
   const box = el('div', { id: 'scatter', class: 'plots' });
   main.appendChild(section('scatter-section', 'Criterion against each parameter', [
-    el('label', {}, ['criterion ', select]), note('Drag to zoom, double-click to reset. Points: one run each; with a rule, green passes and red fails the limit (dashed line).'), box]));
+    el('label', {}, ['criterion ', select]), note('Drag to zoom, double-click to reset. Points: one completed run each; with a rule, green passes and red fails the limit (dashed line), the pass/fail boundary.'), box]));
   let plots = [];
   function draw() {
     for (const u of plots) if (u) u.destroy();
