@@ -72,6 +72,7 @@ seatsim_module(compare   DEPS seatsim_injury nlohmann_json::nlohmann_json fmt::f
 seatsim_module(sim       DEPS seatsim_io seatsim_crash seatsim_occupant seatsim_dynamics seatsim_integrate
                               seatsim_contact seatsim_restraint seatsim_injury seatsim_report)
 target_include_directories(seatsim_io PUBLIC ${PROJECT_BINARY_DIR}/generated)
+include(src/sweep/sweep.cmake)  # seatsim_module(sweep ...) with MPI
 
 # seatsim_core: all physics and I/O in one target for the CLI, the tests and the benches.
 get_property(_mods GLOBAL PROPERTY SEATSIM_MODULES)
