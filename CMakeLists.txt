@@ -65,7 +65,7 @@ seatsim_module(injury    DEPS seatsim_math nlohmann_json::nlohmann_json fmt::fmt
 seatsim_module(report    DEPS seatsim_io nlohmann_json::nlohmann_json fmt::fmt)
 seatsim_module(io        DEPS seatsim_units seatsim_math yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 seatsim_module(sim       DEPS seatsim_io seatsim_crash seatsim_occupant seatsim_dynamics seatsim_integrate
-                              seatsim_contact seatsim_restraint seatsim_injury seatsim_report)
+                              seatsim_contact seatsim_restraint seatsim_seat seatsim_injury seatsim_report)
 target_include_directories(seatsim_io PUBLIC ${PROJECT_BINARY_DIR}/generated)
 
 # seatsim_core: all physics and I/O in one target for the CLI, the tests and the benches.

@@ -236,11 +236,141 @@ Field occupant_section() {
       });
 }
 
+Field required(Field f) {
+  f.required = true;
+  return f;
+}
+
+// The finite-element seat (paper, "Seat Model", Fig. 7) and the energy absorber. Node lists are
+// text: node names separated by spaces or commas.
+Field seat_structure_section() {
+  return section(
+      "structure",
+      "Finite-element seat (seat.type finite_element): 3D beams with plastic hinges at their ends, pan "
+      "membranes, rigid links and floor attachments, in aircraft axes (x forward, y left, z up). The pan and "
+      "back cushion planes above keep their geometry and move with the seat's deflection.",
+      {
+          list("materials", "Isotropic elastic-perfectly plastic materials.",
+               {
+                   required(text("name", std::nullopt, "Name used by beams and membranes.")),
+                   required(positive(quantity("youngs_modulus", dim::kPressure, std::nullopt, "E."))),
+                   bounded(quantity("poisson_ratio", dim::kNone, "0.33", "nu."), 0.0, 0.4999),
+                   required(positive(quantity("yield_strength", dim::kPressure, std::nullopt,
+                                              "sigma_y (tension = compression); fully plastic moment sigma_y Z."))),
+                   bounded(quantity("density", dim::kDensity, "2700 kg/m^3", "rho (static strength: the frame's own inertia)."),
+                           0.0, {}),
+               }),
+          list("sections", "Beam cross-sections by geometry; area, second moments, torsion constant and plastic moduli "
+                           "are computed from the dimensions (docs/seat.md).",
+               {
+                   required(text("name", std::nullopt, "Name used by beams.")),
+                   required(choice("shape", {"round_tube", "rectangular_tube", "solid_round", "solid_rectangle", "channel", "angle"},
+                                   std::nullopt, "Section shape.")),
+                   positive(quantity("diameter", dim::kLength, std::nullopt, "round_tube, solid_round: outside diameter.")),
+                   positive(quantity("wall", dim::kLength, std::nullopt, "round_tube, rectangular_tube: wall thickness.")),
+                   positive(quantity("width", dim::kLength, std::nullopt, "rectangular_tube, solid_rectangle: along local y.")),
+                   positive(quantity("height", dim::kLength, std::nullopt,
+                                     "rectangular_tube, solid_rectangle, channel: along local z.")),
+                   positive(quantity("flange_width", dim::kLength, std::nullopt, "channel: flange width along y.")),
+                   positive(quantity("web_thickness", dim::kLength, std::nullopt, "channel: web thickness.")),
+                   positive(quantity("flange_thickness", dim::kLength, std::nullopt, "channel: flange thickness.")),
+                   positive(quantity("leg_y", dim::kLength, std::nullopt, "angle: leg along y.")),
+                   positive(quantity("leg_z", dim::kLength, std::nullopt, "angle: leg along z.")),
+                   positive(quantity("thickness", dim::kLength, std::nullopt, "angle: leg thickness.")),
+               }),
+          list("nodes", "Nodes.",
+               {
+                   required(text("name", std::nullopt, "Unique name (outputs use it).")),
+                   required(vector3("position", dim::kLength, std::nullopt, "Aircraft axes.")),
+               }),
+          list("beams", "3D Euler-Bernoulli beam elements, 6 DOF per node.",
+               {
+                   required(text("nodes", std::nullopt, "The two end nodes, e.g. \"pan_00 pan_10\".")),
+                   required(text("section", std::nullopt, "Section name.")),
+                   required(text("material", std::nullopt, "Material name.")),
+                   vector3("orientation", dim::kNone, "[0, 0, 1]",
+                           "Any vector in the local x-y plane, not along the beam (fixes local y and z)."),
+               }),
+          list("membranes", "Seat-pan membranes: constant-strain triangles (in-plane diaphragm).",
+               {
+                   required(text("nodes", std::nullopt, "The three nodes.")),
+                   required(text("material", std::nullopt, "Material name (E, nu).")),
+                   required(positive(quantity("thickness", dim::kLength, std::nullopt, "Sheet thickness."))),
+               }),
+          list("rigid_links", "Rigid links (the seat-back crossmember): the slave moves with the master as a rigid body.",
+               {
+                   required(text("master", std::nullopt, "Master node.")),
+                   required(text("slave", std::nullopt, "Slave node.")),
+               }),
+          list("supports", "Floor attachments.",
+               {
+                   required(text("node", std::nullopt, "Attached node.")),
+                   text("fixed", "ux uy uz rx ry rz",
+                        "DOFs held by the floor, from ux uy uz rx ry rz (a pinned stud: ux uy uz)."),
+               }),
+          text("pan_nodes", std::nullopt,
+               "Pan nodes over which the pan cushion load is spread (nine nearest the occupant, paper). Required "
+               "for a finite_element seat."),
+          text("back_left_nodes", std::nullopt, "Left back side member, bottom to top. Required for a finite_element seat."),
+          text("back_right_nodes", std::nullopt, "Right back side member, bottom to top. Required for a finite_element seat."),
+          text("pan_plane_nodes", std::nullopt,
+               "Nodes whose deflection moves the pan cushion plane (rigid fit); absent: pan_nodes."),
+          text("back_plane_nodes", std::nullopt,
+               "Nodes whose deflection moves the back cushion plane; absent: both back side members."),
+          section("anchor_nodes", "Belt anchors carried by the seat: the node each rides on (absent: on the airframe).",
+                  {
+                      text("A1", std::nullopt, "Node carrying A1."),
+                      text("A2", std::nullopt, "Node carrying A2."),
+                      text("A3", std::nullopt, "Node carrying A3 (paper: shoulder harness on the crossmember)."),
+                      text("A4", std::nullopt, "Node carrying A4."),
+                  }),
+          text("output_nodes", "", "Nodes whose deflections are written (channels seat_<node>_dx_m ...)."),
+          section("coupling", "How often the seat is analysed (paper, Solution Procedure).",
+                  {
+                      choice("mode", {"load_increments", "every_step"}, "load_increments",
+                             "load_increments: the paper's economy, a new analysis when a load on the seat has changed "
+                             "by the increment; every_step: after every accepted integration step."),
+                      positive(quantity("load_increment", dim::kForce, "200 N",
+                                        "Change of any load group (pan, back, each anchor, absorber) that triggers an analysis.")),
+                      positive(quantity("yielded_increment", dim::kForce, "50 N",
+                                        "The increment once a plastic hinge has formed (smaller, as the paper).")),
+                  }),
+      });
+}
+
+Field energy_absorber_section() {
+  return section(
+      "energy_absorber",
+      "Energy absorber between the stroking seat (pan, back and the anchors it carries) and the structure "
+      "(paper: tension or compression, operating load and stroke limit). The stroking part has mass and one "
+      "degree of freedom integrated with the occupant.",
+      {
+          choice("type", {"none", "compression", "tension"}, "none", "Working sense of the device; none: no absorber."),
+          positive(quantity("operating_load", dim::kForce, std::nullopt, "Stroking load (when no load_stroke table).")),
+          table("load_stroke", {dim::kLength, dim::kForce}, {"stroke", "load"},
+                "Optional stroking load against plastic stroke (held past its ends)."),
+          positive(quantity("stroke_limit", dim::kLength, std::nullopt, "Stroke available before the device bottoms out.")),
+          vector3("direction", dim::kNone, "[0, 0, -1]",
+                  "Direction the seat moves when stroking, aircraft axes (default downward)."),
+          positive(quantity("stroking_mass", dim::kMass, std::nullopt, "Mass of the stroking seat (pan, bucket, back).")),
+          bounded(quantity("rate_coefficient", dim::kInverseVelocity, "0 s/m", "C of F = F_op (1 + C ds/dt)."), 0.0, {}),
+          positive(quantity("onset_stiffness", dim::kStiffness, std::nullopt,
+                            "Elastic onset before stroking (default 2 MN/m, listed in assumptions).")),
+          positive(quantity("bottoming_stiffness", dim::kStiffness, std::nullopt,
+                            "Stiffness of the stop after the stroke limit (default 50 MN/m, listed in assumptions).")),
+          text("anchors", "", "Belt anchors carried by the stroking seat, e.g. \"A1 A2 A3\"."),
+          text("node", std::nullopt,
+               "Finite-element seat: the structure node the absorber and its guides bear on (required there)."),
+      });
+}
+
 Field seat_section() {
   return section(
-      "seat", "Seat design data (category 6). Only the rigid seat is built: pan and back planes fixed to the aircraft.",
+      "seat",
+      "Seat design data (category 6): rigid (pan and back planes fixed to the aircraft) or finite_element "
+      "(seat.structure); either may carry an energy absorber.",
       {
-          choice("type", {"rigid"}, "rigid", "Seat model."),
+          choice("type", {"rigid", "finite_element"}, "rigid", "Seat model."),
           vector3("reference_point", dim::kLength, "[0, 0, 0]",
                   "Seat reference point: where the pan and back cushion surfaces meet at the centreline, "
                   "aircraft axes."),
@@ -251,6 +381,8 @@ Field seat_section() {
           positive(quantity("width", dim::kLength, "0.5 m", "Width of pan and back.")),
           positive(quantity("floor_height", dim::kLength, "0.43 m",
                             "Height of the reference point above the floor plane.")),
+          seat_structure_section(),
+          energy_absorber_section(),
       });
 }
 

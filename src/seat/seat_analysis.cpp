@@ -219,6 +219,16 @@ bool solve_increment(const SeatModel& m, SeatState& s) {
   return true;
 }
 
+// Solve for the increment with the tangent factored earlier (no hinge has changed since).
+void solve_with_current_factor(const SeatModel& m, SeatState& s) {
+  auto& w = s.work;
+  reduce_to_free(m, w.dp_full, w.load_free);
+  w.du_free = w.scale.cwiseProduct(w.load_free);
+  ldlt_solve_in_place(w.ldlt, w.du_free);
+  w.du_free = w.du_free.cwiseProduct(w.scale);
+  expand_to_full(m, w.du_free, w.du_full);
+}
+
 // Equilibrium correction: the out-of-balance force f_ext − f_int left by round-off of earlier
 // steps is removed with the current (already factored) tangent, so errors do not accumulate over
 // events. The correction is a round-off-sized displacement; it is applied without event checks.
@@ -269,6 +279,7 @@ SeatState make_seat_state(const SeatModel& m, int event_capacity) {
   if (assemble_tangent(m, s) && solve_increment(m, s)) {
     w.elastic_ldlt = w.ldlt;
     w.elastic_scale = w.scale;
+    w.tangent_current = true;
   }
   return s;
 }
@@ -286,7 +297,15 @@ SeatUpdateStatus advance_seat_state(const SeatModel& m, SeatState& s, const Eige
   for (int iter = 0; iter < max_events; ++iter) {
     w.dp_full = target - s.applied_load;
     if (w.dp_full.cwiseAbs().maxCoeff() == 0.0) { s.parameter = path.end; return SeatUpdateStatus::Reached; }
-    bool stable = assemble_tangent(m, s) && solve_increment(m, s);
+    bool stable = true;
+    if (w.tangent_current) {
+      solve_with_current_factor(m, s);
+    } else {
+      stable = assemble_tangent(m, s) && solve_increment(m, s);
+      // Only the all-elastic tangent is kept: a plastic hinge's flow follows its end forces, so
+      // with hinges the tangent is rebuilt at every call, as before.
+      w.tangent_current = stable && s.plastic_hinge_count == 0;
+    }
     if (stable && w.elastic_ldlt.rows() == m.free_count && m.free_count > 0) {
       const double flex = w.load_free.dot(w.du_free);
       w.tmp_free = w.elastic_scale.cwiseProduct(w.load_free);
@@ -324,6 +343,7 @@ SeatUpdateStatus advance_seat_state(const SeatModel& m, SeatState& s, const Eige
     if (unloaded) {
       s.hinges[worst_e][worst_end].status = HingeStatus::Elastic;
       --s.plastic_hinge_count;
+      w.tangent_current = false;
       const Eigen::Vector3d f = extract_end_forces(s.beam_end_forces[worst_e], worst_end);
       push_event(s, {parameter_at(done), worst_e, worst_end, HingeEventKind::Unloaded, f(0), f(1), f(2)});
     }
@@ -370,6 +390,7 @@ SeatUpdateStatus advance_seat_state(const SeatModel& m, SeatState& s, const Eige
         if (find_yield_crossing(capacity_of(m.beams[e]), f, (1.0 - lambda) * df) > 0.0) continue;
         s.hinges[e][end].status = HingeStatus::Plastic;
         ++s.plastic_hinge_count;
+        w.tangent_current = false;
         push_event(s, {s.parameter, static_cast<int>(e), end, HingeEventKind::Formed, f(0), f(1), f(2)});
       }
   }

@@ -78,6 +78,10 @@ struct SeatState {
     std::vector<Vector12> beam_dforce;                   // local force increment of the trial step
     std::vector<Eigen::Vector2d> beam_dmu;               // μ of the trial step per end
     std::vector<std::array<bool, 2>> suppressed;         // ends kept elastic in this call (dependent flows)
+    // ldlt/scale factor the all-elastic tangent (no plastic hinge), reused across calls while no
+    // hinge forms; cleared by every hinge change. With hinges the tangent is rebuilt every call
+    // (their flow follows the end forces). Not re-checked for load on a held null mode.
+    bool tangent_current = false;
   } work;
 };
 

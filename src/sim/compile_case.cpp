@@ -105,6 +105,7 @@ Model compile_model(const Case& c) {
   m.crash = compile_crash(c);
   compile_occupant_and_seat(c, m);
   compile_restraint(c, m);
+  compile_seat_structure(c, m);
   if (c.present("injury.si_until")) m.si_until = c.number("injury.si_until");
   m.trajectory = integrate_aircraft_motion(m.crash, m.sim.duration);
   return m;

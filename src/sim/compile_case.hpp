@@ -11,5 +11,7 @@ Model compile_model(const Case& c);
 void compile_occupant_and_seat(const Case& c, Model& m);
 // Restraint configuration, anchors and webbing (free lengths fitted after settling).
 void compile_restraint(const Case& c, Model& m);
+// Finite-element seat and energy absorber (compile_seat.cpp); after the seat planes and anchors.
+void compile_seat_structure(const Case& c, Model& m);
 
 }  // namespace seatsim

@@ -9,6 +9,7 @@
 #include "dynamics/occupant_model.hpp"
 #include "occupant/builtin_occupants.hpp"
 #include "restraint/restraint_system.hpp"
+#include "sim/seat_coupling.hpp"
 
 namespace seatsim {
 
@@ -54,6 +55,7 @@ struct Model {
   SeatedPosture posture;          // before settling; pelvis position from the seat geometry
   double settle_time = 0.2;       // s
   RigidSeat seat;
+  SeatStructureModel seat_structure;  // finite-element seat, energy absorber (seat_coupling.hpp)
   ContactModel contact;
   std::vector<int> cabin_planes;  // indices in ContactModel::planes
   // ---- restraint --------------------------------------------------------------------------

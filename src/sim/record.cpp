@@ -82,6 +82,7 @@ std::vector<std::string> channel_names(const Model& m) {
                           "lap_contact_z_m", "lap_above_asis_m", "submarining_1"})
       n.emplace_back(c);
   }
+  for (std::string& c : seat_channel_names(m)) n.push_back(std::move(c));  // seat_coupling.hpp
   return n;
 }
 
@@ -162,6 +163,7 @@ void append_channel_row(const Model& m, const SimData& d, double t, ChannelTable
     put(f.lap_belt_loaded ? f.lap_belt_height_above_asis : std::numeric_limits<double>::quiet_NaN());
     put(f.submarining ? 1.0 : 0.0);
   }
+  append_seat_channels(m, d, v);
 }
 
 void prepare_injury_record(const Model& m, std::size_t n, ChannelSet& rec) {

@@ -82,6 +82,8 @@ json model_json(const Model& m) {
                {"reference_point_m", vec_json(m.seat.reference_point)},
                {"planes", json::array({plane_json("pan", planes[static_cast<std::size_t>(m.seat.pan_plane)].plane),
                                        plane_json("back", planes[static_cast<std::size_t>(m.seat.back_plane)].plane)})}};
+  if (m.seat_structure.finite_element) j["seat"]["type"] = "finite_element";
+  if (m.seat_structure.finite_element) j["seat"]["structure"] = seat_structure_json(m);
   const Plane& fl = planes[static_cast<std::size_t>(m.seat.floor_plane)].plane;
   j["floor"] = {{"point_m", vec_json(fl.point)}, {"normal", vec_json(fl.normal)}};
   j["cabin_planes"] = json::array();
@@ -217,6 +219,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   SimData d;
   d.contact = make_contact_state(m.contact);
   d.surface_motion.assign(m.contact.surfaces.size(), RigidMotion{});
+  d.seat = make_seat_coupling_data(m);
   place_seated(m.occupant, m.posture, d.occupant);
   const IntegratorSettings settings = integrator_settings(m);
   json settle_json;
@@ -238,7 +241,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
       if (opt.interrupt) out.interrupt_signal = opt.interrupt->load();
     }
     y = y_end;
-    settle_json["residual_speed_m_s"] = y.tail<kNv>().head<3>().norm();
+    settle_json["residual_speed_m_s"] = y.segment<kNv>(kNq).head<3>().norm();
   }
   d.occupant.q = y.head<kNq>();
   set_uniform_velocity(d.occupant, m.crash.initial_attitude * m.crash.initial_velocity);
@@ -254,7 +257,9 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
         {"position_m", vec_json(m.crash.initial_attitude.transpose() * d.occupant.position[i])},
         {"pitch_deg", e.pitch * 180.0 / kPi + 0.0}};
   }
+  const double settled_stroke = y(kNq + kNv);  // the absorber's stroke under the occupant's weight
   y = pack_state(d.occupant);
+  y(kNq + kNv) = settled_stroke;
   if (m.has_restraint) {
     d.crash_active = false;  // the aircraft's t = 0 pose
     SimState scratch;
@@ -371,6 +376,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
                         {"point_m", vec_json(e.impact_point)}});
   }
   s["contacts"] = contacts;
+  if (m.seat_structure.finite_element || m.seat_structure.absorber.present) s["seat"] = seat_summary(m, d);
   json warnings = json::array();
   if (d.contact.dropped_events) warnings.push_back(fmt::format("{} contact events not stored", d.contact.dropped_events));
   s["warnings"] = warnings;

@@ -10,13 +10,16 @@
 #include "dynamics/occupant_data.hpp"
 #include "math/wrench.hpp"
 #include "restraint/restraint_system.hpp"
+#include "sim/seat_coupling.hpp"
 
 namespace seatsim {
 
 struct SimData {
   // ---- evaluate_aircraft ------------------------------------------------------------------------
   AircraftState aircraft;
-  std::array<RigidMotion, 1> frames{};  // plane-carrying frames: [0] aircraft (rigid seat, floor)
+  std::array<RigidMotion, kSeatFrameCount> frames{};  // plane-carrying frames: [0] aircraft (floor), [1] pan, [2] back
+  // ---- compute_seat_frames, compute_absorber_rate, accept_seat (seat_coupling.hpp) ------------
+  SeatCouplingData seat;
   // ---- compute_kinematics (occupant) -----------------------------------------------------------
   OccupantData occupant;
   std::array<RigidMotion, kNumSegments> segment_motion{};  // world

@@ -32,7 +32,7 @@ void compute_aircraft_motion(const Model& m, SimData& d, double t) {
 // 2. Occupant kinematics from (q, v).
 void compute_occupant_kinematics(const Model& m, SimData& d, const SimState& y) {
   d.occupant.q = y.head<kNq>();
-  d.occupant.v = y.tail<kNv>();
+  d.occupant.v = y.segment<kNv>(kNq);
   compute_kinematics(m.occupant, d.occupant);
   for (int i = 0; i < kNumSegments; ++i) {
     RigidMotion& s = d.segment_motion[static_cast<std::size_t>(i)];
@@ -77,6 +77,7 @@ void update_restraint_input(const Model& m, SimData& d) {
     in.anchor_position[a] = d.aircraft.position + r;
     in.anchor_velocity[a] = d.aircraft.velocity + d.aircraft.angular_velocity.cross(r);
   }
+  move_seat_anchors(m, d);  // anchors on the seat follow its deflection and stroke
   in.pelvis = body_motion(d, Segment::kPelvis);
   in.upper_torso = body_motion(d, Segment::kChest);
 }
@@ -117,6 +118,7 @@ void apply_external_loads(const Model& m, SimData& d) {
 
 void evaluate_step(const Model& m, SimData& d, double t, const SimState& y, SimState& dydt) {
   compute_aircraft_motion(m, d, t);
+  compute_seat_frames(m, d, y(kNq + kNv), y(kNq + kNv + 1));  // cushion planes on the deflected seat
   compute_occupant_kinematics(m, d, y);
   compute_contact_forces(m, d, t);
   if (d.belts_active) compute_belt_forces(m, d);
@@ -126,7 +128,8 @@ void evaluate_step(const Model& m, SimData& d, double t, const SimState& y, SimS
   VecQ qdot;
   compute_position_derivative(m.occupant, d.occupant.q, d.occupant.v, qdot);
   dydt.head<kNq>() = qdot;
-  dydt.tail<kNv>() = d.occupant.vdot;
+  dydt.segment<kNv>(kNq) = d.occupant.vdot;
+  dydt.tail<kSeatStateSize>() = compute_absorber_rate(m, d);  // the stroking seat
 }
 
 void accept_step(const Model& m, SimData& d, double t, const SimState& y) {
@@ -137,6 +140,7 @@ void accept_step(const Model& m, SimData& d, double t, const SimState& y) {
   commit_contacts(m.contact, d.contact, t, contact_inputs(d));
   if (d.belts_active)
     commit_restraint_state(m.restraint, d.restraint, d.restraint_input, d.restraint_forces, t, t - d.t_last_accept);
+  accept_seat(m, d, t);  // absorber commit; seat analysis when due
   d.t_last_accept = t;
 }
 
@@ -185,7 +189,8 @@ void fit_belts(Model& m, SimData& d) {
 SimState pack_state(const OccupantData& occ) {
   SimState y;
   y.head<kNq>() = occ.q;
-  y.tail<kNv>() = occ.v;
+  y.segment<kNv>(kNq) = occ.v;
+  y.tail<kSeatStateSize>().setZero();
   return y;
 }
 

@@ -8,7 +8,8 @@
 
 namespace seatsim {
 
-inline constexpr int kStateSize = kNq + kNv;
+// [q; v] of the occupant, then the seat's absorber stroke and rate (seat_coupling.hpp).
+inline constexpr int kStateSize = kNq + kNv + kSeatStateSize;
 using SimState = Eigen::Matrix<double, kStateSize, 1>;
 
 // Table of contents of a time step (each line a call into the file that owns the mechanism).

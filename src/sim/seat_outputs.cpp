@@ -1,0 +1,114 @@
+// What a run reports of the seat structure: channels (named-node deflections, floor reactions,
+// absorber stroke, load and energy), summary.json `seat` and model.json `seat.structure`.
+#include <fmt/format.h>
+
+#include "sim/model.hpp"
+#include "sim/seat_coupling.hpp"
+#include "sim/sim_data.hpp"
+
+namespace seatsim {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+const std::string& node_name(const Model& m, int n) {
+  return m.seat_structure.fe->description.nodes[static_cast<std::size_t>(n)].name;
+}
+
+json vec(const Vec3& v) { return json::array({v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}); }
+
+}  // namespace
+
+std::vector<std::string> seat_channel_names(const Model& m) {
+  const SeatStructureModel& ss = m.seat_structure;
+  const auto& o = m.sim.outputs;
+  std::vector<std::string> n;
+  if (ss.finite_element && o.seat)
+    for (int node : ss.output_nodes)
+      for (const char* c : {"_dx_m", "_dy_m", "_dz_m"}) n.push_back("seat_" + node_name(m, node) + c);
+  if (ss.finite_element && o.floor_reactions)
+    for (const Support& s : ss.fe->description.supports)
+      for (const char* c : {"_Fx_N", "_Fy_N", "_Fz_N", "_Mx_N_m", "_My_N_m", "_Mz_N_m"})
+        n.push_back("floor_reaction_" + node_name(m, s.node) + c);
+  if (ss.absorber.present && o.seat)
+    for (const char* c : {"ea_stroke_m", "ea_load_N", "ea_energy_J"}) n.emplace_back(c);
+  return n;
+}
+
+void append_seat_channels(const Model& m, const SimData& d, std::vector<double>& row) {
+  const SeatStructureModel& ss = m.seat_structure;
+  const SeatCouplingData& sd = d.seat;
+  const auto& o = m.sim.outputs;
+  auto put = [&](double x) { row.push_back(x + 0.0); };
+  if (ss.finite_element && o.seat)
+    for (int node : ss.output_nodes) {
+      // Deflection of the structure at the last analysis, aircraft axes (the stroke is separate).
+      const Vec3 u = node_translation(*sd.fe, node);
+      for (int k = 0; k < 3; ++k) put(u[k]);
+    }
+  if (ss.finite_element && o.floor_reactions)
+    for (const FloorReaction& r : sd.reactions) {
+      for (int k = 0; k < 3; ++k) put(r.force[k]);
+      for (int k = 0; k < 3; ++k) put(r.moment[k]);
+    }
+  if (ss.absorber.present && o.seat) {
+    put(sd.stroke);
+    put(sd.absorber_force);
+    put(sd.absorber.absorbed_energy);
+  }
+}
+
+json seat_summary(const Model& m, const SimData& d) {
+  const SeatStructureModel& ss = m.seat_structure;
+  const SeatCouplingData& sd = d.seat;
+  json s;
+  s["type"] = ss.finite_element ? "finite_element" : "rigid";
+  if (ss.finite_element) {
+    const SeatState& st = *sd.fe;
+    s["coupling"] = ss.mode == SeatCouplingMode::every_step ? "every_step" : "load_increments";
+    s["analyses"] = sd.analyses;
+    s["collapsed"] = sd.collapsed;
+    if (sd.collapsed) s["collapse_time_s"] = sd.collapse_time;
+    s["plastic_hinges"] = st.plastic_hinge_count;
+    s["plastic_work_J"] = st.plastic_work;
+    json events = json::array();
+    for (const HingeEvent& e : st.events)
+      events.push_back({{"time_s", e.parameter},
+                        {"kind", e.kind == HingeEventKind::Formed ? "formed" : "unloaded"},
+                        {"element", e.element},
+                        {"nodes", {node_name(m, ss.fe->description.beams[static_cast<std::size_t>(e.element)].node1),
+                                   node_name(m, ss.fe->description.beams[static_cast<std::size_t>(e.element)].node2)}},
+                        {"end", e.end},
+                        {"axial_force_N", e.axial_force},
+                        {"moment_y_N_m", e.moment_y},
+                        {"moment_z_N_m", e.moment_z}});
+    s["hinge_events"] = events;
+    if (st.events_dropped) s["hinge_events_dropped"] = st.events_dropped;
+    if (sd.event_limit_hits) s["event_limit_hits"] = sd.event_limit_hits;
+    json peaks = json::array();
+    for (std::size_t k = 0; k < sd.reactions.size(); ++k)
+      peaks.push_back({{"node", node_name(m, sd.reactions[k].node)},
+                       {"peak_force_N", sd.peak_reaction_force[k]},
+                       {"peak_moment_N_m", sd.peak_reaction_moment[k]}});
+    s["floor_reactions"] = peaks;
+    s["floor_reactions_note"] = "floor on seat, aircraft axes, largest magnitude over the analyses";
+  }
+  if (ss.absorber.present)
+    s["energy_absorber"] = {{"max_stroke_m", sd.max_stroke},
+                            {"stroke_limit_m", ss.absorber.device.stroke_limit},
+                            {"bottomed", sd.absorber.bottomed},
+                            {"energy_J", sd.absorber.absorbed_energy}};
+  return s;
+}
+
+json seat_structure_json(const Model& m) {
+  const SeatDescription& d = m.seat_structure.fe->description;
+  json nodes = json::array(), beams = json::array(), supports = json::array();
+  for (const SeatNode& n : d.nodes) nodes.push_back({{"name", n.name}, {"position_m", vec(n.position)}});
+  for (const BeamElement& b : d.beams) beams.push_back(json::array({d.nodes[static_cast<std::size_t>(b.node1)].name,
+                                                                   d.nodes[static_cast<std::size_t>(b.node2)].name}));
+  for (const Support& s : d.supports) supports.push_back(d.nodes[static_cast<std::size_t>(s.node)].name);
+  return {{"nodes", nodes}, {"beams", beams}, {"supports", supports}};
+}
+
+}  // namespace seatsim
