@@ -4,8 +4,8 @@
 # rigid crossmember, and a supporting structure of four legs with side, lateral and cross tubes,
 # pinned to the floor at four track studs. The paper gives the arrangement, not the dimensions:
 # the dimensions below are those of a typical light-aircraft seat (pan 0.45 m x 0.45 m, back
-# 0.55 m reclined 10 deg, pan 0.43 m above the floor) and the members are 1 in x 0.065 in 6061-T6
-# tubes (the same fixture as tests/seat/paper_like_seat.hpp). Not a real seat: the example of how
+# 0.55 m reclined 10 deg, pan 0.43 m above the floor) and the members are 1.5 in x 0.120 in 6061-T6
+# tubes (the seat module's fixture, tests/seat/paper_like_seat.hpp, has 1 in tubes). Not a real seat: the example of how
 # a designer puts a seat in. The same case with `seat.type: rigid` is the bench's reference.
 # Everything else is cami-sled's, with its sources.
 name: fe-seat-example
@@ -53,8 +53,10 @@ seat:
       # tests): E 68.9 GPa, nu 0.33, tensile yield 241 MPa, 2700 kg/m^3.
       - {name: al6061, youngs_modulus: 68.9 GPa, poisson_ratio: 0.33, yield_strength: 241 MPa, density: 2700 kg/m^3}
     sections:
-      # Assumption: 1 in x 0.065 in round tube, a common light-aircraft seat tube size.
-      - {name: tube, shape: round_tube, diameter: 25.4 mm, wall: 1.65 mm}
+      # Assumption: 1.5 in x 0.120 in round tube. With 1 in x 0.065 in tubes (the seat module's
+      # fixture) this seat hinges at the rear pan corners under the lap-belt loads and collapses
+      # at about 0.09 s; with these it stays elastic (reactions about 11 kN per stud).
+      - {name: tube, shape: round_tube, diameter: 38.1 mm, wall: 3.05 mm}
     # Node coordinates in aircraft axes: the pan frame in the pan cushion plane (z = 0; the
     # cushion's thickness is in its force-deflection curve), pan rear edge at the seat reference point.
     nodes:

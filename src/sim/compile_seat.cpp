@@ -162,6 +162,10 @@ void compile_structure(const Case& c, Model& m) {
     c.fail(base, e.what());
   }
   const SeatModel& fe = *ss.fe;
+  double size = 0.0;
+  for (const SeatNode& a : d.nodes)
+    for (const SeatNode& b : d.nodes) size = std::max(size, (a.position - b.position).norm());
+  ss.deflection_limit = 0.1 * size;
   std::vector<int> pan = c.present(base + ".pan_plane_nodes") ? nodes.list(base + ".pan_plane_nodes") : d.pan_nodes;
   std::vector<int> back = d.back_left_nodes;
   back.insert(back.end(), d.back_right_nodes.begin(), d.back_right_nodes.end());

@@ -379,6 +379,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   if (m.seat_structure.finite_element || m.seat_structure.absorber.present) s["seat"] = seat_summary(m, d);
   json warnings = json::array();
   if (d.contact.dropped_events) warnings.push_back(fmt::format("{} contact events not stored", d.contact.dropped_events));
+  if (d.seat.collapsed) warnings.push_back(fmt::format("the seat structure collapsed at t = {} s (summary seat)", d.seat.collapse_time));
   s["warnings"] = warnings;
   s["assumptions"] = assumptions_json(m);
   out.model = model_json(m);

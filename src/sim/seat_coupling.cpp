@@ -41,6 +41,7 @@ SeatLoads gather_seat_loads(const Model& m, const SimData& d, Eigen::VectorXd* n
   const Vec3& origin = d.aircraft.position;
   const Vec3 ea_node = fe && ea ? node_position(*ss.fe, ss.absorber.node) : Vec3::Zero();
   SeatLoads l;
+  l.group.fill(Vec3::Zero());  // Eigen does not zero on {}
   for (std::size_t i = 0; i < m.contact.pairs.size(); ++i) {
     const ContactPair& pair = m.contact.pairs[i];
     const bool pan = pair.plane == m.seat.pan_plane, back = pair.plane == m.seat.back_plane;
@@ -126,6 +127,8 @@ void update_plane_motion(const Model& m, SeatCouplingData& sd) {
 
 SeatCouplingData make_seat_coupling_data(const Model& m) {
   SeatCouplingData sd;
+  sd.group_force.fill(Vec3::Zero());  // Eigen does not zero on {}
+  sd.analysed_force.fill(Vec3::Zero());
   const SeatStructureModel& ss = m.seat_structure;
   if (ss.finite_element) {
     sd.fe = make_seat_state(*ss.fe);
@@ -237,6 +240,18 @@ void accept_seat(const Model& m, SimData& d, double t) {
     sd.collapse_time = sd.fe->collapse_parameter;
   } else if (status == SeatUpdateStatus::EventLimit) {
     ++sd.event_limit_hits;
+  }
+  // Small-displacement analysis: a translation beyond a tenth of the seat's size means the frame
+  // has become a mechanism the linear analysis cannot follow. Treated as collapse; the occupant
+  // keeps seeing the last deflection within range.
+  double largest = 0.0;
+  for (Eigen::Index j = 0; j < sd.fe->displacement.size(); j += 6)
+    largest = std::max(largest, sd.fe->displacement.segment<3>(j).norm());
+  if (largest > ss.deflection_limit) {
+    sd.collapsed = true;
+    sd.collapse_time = t;
+    sd.deflection_out_of_range = true;
+    return;
   }
   update_plane_motion(m, sd);
   sd.reactions = compute_floor_reactions(*ss.fe, *sd.fe);  // allocates: once per analysis, not per evaluation

@@ -70,6 +70,7 @@ struct SeatStructureModel {
   std::vector<int> output_nodes;                       // seat_<node>_d{x,y,z}_m channels
   SeatCouplingMode mode = SeatCouplingMode::load_increments;
   double load_increment = 200.0, yielded_increment = 50.0;  // N
+  double deflection_limit = 0.0;  // m, a tenth of the seat's largest node distance (small-displacement range)
   AbsorberCoupling absorber;
 };
 
@@ -92,8 +93,9 @@ struct SeatCouplingData {
   std::vector<FloorReaction> reactions;     // at the last analysis, floor on seat, N, N m
   std::vector<double> peak_reaction_force, peak_reaction_moment;  // (supports) largest |F| N, |M| N m
   long analyses = 0;                        // seat analyses run
-  bool collapsed = false;
+  bool collapsed = false;                   // the seat stays at its last equilibrium from here on
   double collapse_time = 0.0;               // s
+  bool deflection_out_of_range = false;     // collapse declared because a deflection left the small-displacement range
   int event_limit_hits = 0;
   EnergyAbsorberState absorber;             // committed absorber state
   double max_stroke = 0.0;                  // m

@@ -2,6 +2,8 @@
 // absorber stroke, load and energy), summary.json `seat` and model.json `seat.structure`.
 #include <fmt/format.h>
 
+#include <limits>
+
 #include "sim/model.hpp"
 #include "sim/seat_coupling.hpp"
 #include "sim/sim_data.hpp"
@@ -39,7 +41,10 @@ void append_seat_channels(const Model& m, const SimData& d, std::vector<double>&
   const SeatStructureModel& ss = m.seat_structure;
   const SeatCouplingData& sd = d.seat;
   const auto& o = m.sim.outputs;
-  auto put = [&](double x) { row.push_back(x + 0.0); };
+  // After a collapse declared out of the small-displacement range the analysis has no valid
+  // deflection or reaction: NaN (empty in plots).
+  const bool valid = !sd.deflection_out_of_range;
+  auto put = [&](double x) { row.push_back(valid ? x + 0.0 : std::numeric_limits<double>::quiet_NaN()); };
   if (ss.finite_element && o.seat)
     for (int node : ss.output_nodes) {
       // Deflection of the structure at the last analysis, aircraft axes (the stroke is separate).
@@ -51,10 +56,11 @@ void append_seat_channels(const Model& m, const SimData& d, std::vector<double>&
       for (int k = 0; k < 3; ++k) put(r.force[k]);
       for (int k = 0; k < 3; ++k) put(r.moment[k]);
     }
+  auto put_valid = [&](double x) { row.push_back(x + 0.0); };
   if (ss.absorber.present && o.seat) {
-    put(sd.stroke);
-    put(sd.absorber_force);
-    put(sd.absorber.absorbed_energy);
+    put_valid(sd.stroke);
+    put_valid(sd.absorber_force);
+    put_valid(sd.absorber.absorbed_energy);
   }
 }
 
@@ -69,6 +75,10 @@ json seat_summary(const Model& m, const SimData& d) {
     s["analyses"] = sd.analyses;
     s["collapsed"] = sd.collapsed;
     if (sd.collapsed) s["collapse_time_s"] = sd.collapse_time;
+    if (sd.deflection_out_of_range)
+      s["collapse_reason"] = "a deflection passed a tenth of the seat's size (beyond the small-displacement analysis)";
+    else if (sd.collapsed)
+      s["collapse_reason"] = "mechanism (singular tangent stiffness)";
     s["plastic_hinges"] = st.plastic_hinge_count;
     s["plastic_work_J"] = st.plastic_work;
     json events = json::array();
