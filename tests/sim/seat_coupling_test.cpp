@@ -1,0 +1,151 @@
+// Coupling of the seat structure with the occupant in a run.
+//  - EnergyAbsorbingSeat*: an occupant in a seat on a compression absorber under a vertical pulse
+//    strokes at the device's operating load and bottoms out at the stroke limit; the energy it
+//    absorbs is F_op times the plastic stroke (the device's definition, energy_absorber.hpp).
+//  - LoadIncrementCoupling*: the paper's economy (a seat analysis when a load has changed by the
+//    increment) converges to the straightforward coupling after every accepted step as the
+//    increment shrinks (the second method that must agree).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "io/case.hpp"
+#include "sim/compile_case.hpp"
+#include "sim/run.hpp"
+
+namespace seatsim {
+namespace {
+
+std::vector<double> column(const ChannelTable& t, const std::string& name) {
+  const int c = t.column(name);
+  EXPECT_GE(c, 0) << name;
+  std::vector<double> v;
+  if (c < 0) return v;
+  for (std::size_t r = 0; r < t.rows(); ++r) v.push_back(t.at(r, static_cast<std::size_t>(c)));
+  return v;
+}
+
+// Unbelted occupant on a rigid seat riding on a compression absorber; a 30 g, 60 ms vertical
+// half-sine (elevation -90 deg: the aircraft's velocity change is upward, the seat is driven up
+// into the occupant) and a 150 mm stroke limit, so it strokes and then bottoms out.
+const char* kAbsorberCase = R"(
+name: ea-drop
+simulation: {duration: 0.1 s, output_interval: 0.5 ms, integrator: dormand_prince}
+crash:
+  pulse: {shape: half_sine, peak: 30 g, duration: 60 ms, direction: {elevation: -90 deg}}
+occupant: {type: hybrid2_50th, settle_time: 0.2 s}
+seat:
+  back_angle: 10 deg
+  energy_absorber:
+    type: compression
+    operating_load: 8 kN
+    stroke_limit: 150 mm
+    stroking_mass: 10 kg
+)";
+
+TEST(EnergyAbsorbingSeat, StrokesAtTheOperatingLoadAndBottomsOutAtTheLimit) {
+  const Model m = compile_model(parse_case(kAbsorberCase, "ea-drop.yaml"));
+  const RunOutput out = run_simulation(m);
+  ASSERT_EQ(out.status, RunStatus::completed) << out.failure;
+  const auto stroke = column(out.channels, "ea_stroke_m");
+  const auto load = column(out.channels, "ea_load_N");
+  const auto energy = column(out.channels, "ea_energy_J");
+  const double f_op = 8000.0, limit = 0.15;
+  // Before it bottoms the device's load rises to the operating load and is held there: the
+  // largest load while stroke remains equals F_op (no rate term). The instantaneous load dips
+  // below it between flow intervals as the 10 kg stroking seat vibrates on the onset stiffness.
+  double peak_before = 0.0;
+  std::size_t flowing_rows = 0;
+  for (std::size_t i = 1; i < stroke.size(); ++i) {
+    if (stroke[i] >= limit) break;
+    peak_before = std::max(peak_before, load[i]);
+    if (energy[i] > energy[i - 1]) ++flowing_rows;
+  }
+  EXPECT_NEAR(peak_before, f_op, 0.01 * f_op);
+  EXPECT_GT(flowing_rows, 10u) << "it must stroke over many output rows";
+  // It bottoms out: the stroke reaches the limit and stops within the stop's deflection (a
+  // 50 MN/m stop under a few hundred kN: millimetres).
+  const auto& seat = out.summary["seat"]["energy_absorber"];
+  EXPECT_TRUE(seat["bottomed"].get<bool>());
+  const double max_stroke = seat["max_stroke_m"].get<double>();
+  EXPECT_GT(max_stroke, limit);
+  EXPECT_LT(max_stroke, limit + 0.02);
+  double peak_load = 0.0;
+  for (double f : load) peak_load = std::max(peak_load, f);
+  EXPECT_GT(peak_load, 1.2 * f_op) << "bottoming must load the seat above the operating load";
+  // Plastic work at a constant operating load: F_op x the plastic stroke (= the limit once bottomed).
+  EXPECT_NEAR(energy.back(), f_op * limit, 0.01 * f_op * limit);
+}
+
+std::string example_text(const std::string& coupling) {
+  std::ifstream f(std::string(SEATSIM_SOURCE_DIR) + "/cases/fe-seat-example.yaml");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string t = ss.str();
+  const std::string from = "      mode: load_increments\n      load_increment: 200 N\n      yielded_increment: 50 N\n";
+  const auto at = t.find(from);
+  EXPECT_NE(at, std::string::npos);
+  t.replace(at, from.size(), coupling);
+  // The forward pulse up to the peak belt loads (a short run keeps the test fast).
+  const std::string dur = "duration: 0.2 s";
+  t.replace(t.find(dur), dur.size(), "duration: 0.07 s");
+  return t;
+}
+
+struct SeatResponse {
+  std::vector<double> pan_dz, reaction_fz;
+  long analyses = 0;
+};
+
+SeatResponse run_coupling(const std::string& coupling) {
+  const Model m = compile_model(parse_case(example_text(coupling), "fe-seat-example.yaml"));
+  const RunOutput out = run_simulation(m);
+  EXPECT_EQ(out.status, RunStatus::completed) << out.failure;
+  return {column(out.channels, "seat_pan_22_dz_m"), column(out.channels, "floor_reaction_foot_front_left_Fz_N"),
+          out.summary["seat"]["analyses"].get<long>()};
+}
+
+double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+
+double max_abs(const std::vector<double>& a) {
+  double d = 0.0;
+  for (double x : a) d = std::max(d, std::abs(x));
+  return d;
+}
+
+TEST(LoadIncrementCoupling, ConvergesToCouplingEveryStep) {
+  const SeatResponse every = run_coupling("      mode: every_step\n");
+  const double scale_dz = max_abs(every.pan_dz), scale_fz = max_abs(every.reaction_fz);
+  ASSERT_GT(scale_dz, 1e-5);
+  ASSERT_GT(scale_fz, 100.0);
+  double previous_dz = 1e300, previous_fz = 1e300;
+  long previous_analyses = 0;
+  for (const char* inc : {"800 N", "200 N", "50 N"}) {
+    const SeatResponse r = run_coupling(fmt::format("      mode: load_increments\n      load_increment: {}\n      yielded_increment: {}\n", inc, inc));
+    const double e_dz = max_difference(r.pan_dz, every.pan_dz) / scale_dz;
+    const double e_fz = max_difference(r.reaction_fz, every.reaction_fz) / scale_fz;
+    std::printf("%s\n", fmt::format("increment {}: pan deflection error {:.4f}, reaction error {:.4f}, {} analyses (every step: {})",
+                             inc, e_dz, e_fz, r.analyses, every.analyses).c_str());
+    EXPECT_LT(e_fz, previous_fz);
+    EXPECT_LT(e_dz, previous_dz);
+    EXPECT_GT(r.analyses, previous_analyses);
+    EXPECT_LT(r.analyses, every.analyses);
+    previous_dz = e_dz;
+    previous_fz = e_fz;
+    previous_analyses = r.analyses;
+  }
+  EXPECT_LT(previous_fz, 0.05) << "the finest increment is within 5 % of the every-step coupling";
+  EXPECT_LT(previous_dz, 0.05);
+}
+
+}  // namespace
+}  // namespace seatsim
