@@ -14,6 +14,7 @@ void add_run_command(CLI::App& app);
 void add_show_command(CLI::App& app);
 void add_cases_command(CLI::App& app);
 void add_schema_command(CLI::App& app);
+void add_static_command(CLI::App& app);
 
 }  // namespace seatsim::cli
 

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   seatsim::cli::add_show_command(app);
   seatsim::cli::add_cases_command(app);
   seatsim::cli::add_schema_command(app);
+  seatsim::cli::add_static_command(app);
   seatsim::add_report_command(app);
   seatsim::add_injury_command(app);
   seatsim::add_check_command(app);

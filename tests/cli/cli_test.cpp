@@ -111,6 +111,33 @@ TEST(Cli, ShowPrintsTheExpandedCaseThatParsesBack) {
   std::filesystem::remove_all(d);
 }
 
+// `seatsim static`: the finite-element example seat under the 25.561 forward factor; a rigid seat
+// or an unknown condition is bad input.
+TEST(Cli, StaticReportsCollapseFirstHingeAndReactions) {
+  const auto out = tmpdir("static");
+  std::filesystem::create_directories(out);
+  const Result r = run("static " + (kSource / "cases/fe-seat-example.yaml").string() + " --load-factors 9g-forward,25.561 --json " +
+                       (out / "static.json").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("14 CFR 25.561(b)(3) downward"), std::string::npos) << r.out;
+  std::ifstream in(out / "static.json");
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["conditions"].size(), 6u);  // 9g-forward and the five conditions of 25.561(b)(3)
+  const auto& fwd = j["conditions"][0];
+  EXPECT_TRUE(fwd["design_load_reached"].get<bool>());
+  EXPECT_FALSE(fwd["first_hinge"].is_null());
+  // Equilibrium along x at the design load: the floor takes the inertia load n g (occupant +
+  // frame) backward; the frame's mass is below 10 kg, so the sum lies between these bounds.
+  double fx = 0.0;
+  for (const auto& rr : fwd["floor_reactions_at_design"]) fx += rr["force_N"][0].get<double>();
+  const double occupant = 9.0 * 9.80665 * j["occupant_mass_kg"].get<double>();
+  EXPECT_LT(fx, -occupant);
+  EXPECT_GT(fx, -occupant - 9.0 * 9.80665 * 10.0);
+  EXPECT_EQ(run("static " + (kSource / "cases/cami-sled.yaml").string() + " --load-factors 9g-forward").code, 2);
+  EXPECT_EQ(run("static " + (kSource / "cases/fe-seat-example.yaml").string() + " --load-factors 9g-backward").code, 2);
+  std::filesystem::remove_all(out);
+}
+
 TEST(Cli, CasesListsTheExamples) {
   const Result r = run("cases");
   EXPECT_EQ(r.code, 0) << r.out;
