@@ -149,3 +149,70 @@ TEST(LoadIncrementCoupling, ConvergesToCouplingEveryStep) {
 
 }  // namespace
 }  // namespace seatsim
+
+namespace seatsim {
+namespace {
+
+// The example seat at rest under gravity (no pulse, no belts, frictionless vertical back): the
+// floor carries what the occupant puts on the pan, and with an absorber on the FE seat also the
+// stroking seat's weight (vertical equilibrium of the quasi-static seat, the law the seat
+// module's static tests use).
+std::string resting_text(bool absorber) {
+  std::ifstream f(std::string(SEATSIM_SOURCE_DIR) + "/cases/fe-seat-example.yaml");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string t = ss.str();
+  auto cut = [&](const std::string& from, const std::string& to) {
+    const auto a = t.find(from), b = t.find(to, a);
+    EXPECT_NE(a, std::string::npos) << from;
+    EXPECT_NE(b, std::string::npos) << to;
+    t.erase(a, b - a);
+  };
+  cut("    anchor_nodes:", "    output_nodes:");
+  cut("restraint:", "");  // the belts are the last section of the file
+  cut("crash:", "occupant:");
+  t.replace(t.find("duration: 0.2 s"), 15, "duration: 0.05 s");
+  t.replace(t.find("back_angle: 10 deg"), 18, "back_angle: 0 deg");
+  t.replace(t.find("      mode: load_increments"), 27, "      mode: every_step");
+  t += "crash: {pulse: {shape: none}}\n";
+  const auto back = t.find("  back:\n", t.find("cushions:"));
+  t.replace(t.find("friction: 0.5", back), 13, "friction: 0");
+  if (absorber) {
+    const auto seat = t.find("  structure:");
+    t.insert(seat, "  energy_absorber: {type: compression, operating_load: 10 kN, stroke_limit: 0.1 m, stroking_mass: 12 kg, node: pan_22}\n");
+  }
+  return t;
+}
+
+double last(const ChannelTable& t, const std::string& name) {
+  const int c = t.column(name);
+  EXPECT_GE(c, 0) << name;
+  return c < 0 ? 0.0 : t.at(t.rows() - 1, static_cast<std::size_t>(c));
+}
+
+TEST(FiniteElementSeat, FloorCarriesTheRestingOccupantsPanLoad) {
+  for (bool absorber : {false, true}) {
+    SCOPED_TRACE(absorber ? "with absorber" : "without absorber");
+    const Model m = compile_model(parse_case(resting_text(absorber), "resting.yaml"));
+    const RunOutput out = run_simulation(m);
+    ASSERT_EQ(out.status, RunStatus::completed) << out.failure;
+    const auto& t = out.channels;
+    double fz = 0.0;
+    for (const char* foot : {"foot_rear_right", "foot_rear_left", "foot_front_right", "foot_front_left"})
+      fz += last(t, std::string("floor_reaction_") + foot + "_Fz_N");
+    const double expected = last(t, "pan_normal_N") + (absorber ? 12.0 * kStandardGravity : 0.0);
+    EXPECT_GT(last(t, "pan_normal_N"), 300.0);
+    // The reactions are those of the last accepted step, the pan load that of the output instant;
+    // with an absorber the 12 kg stroking seat also keeps a small vibration on its onset
+    // stiffness after settling (no drag after t = 0): 0.5 % there.
+    EXPECT_NEAR(fz, expected, (absorber ? 5e-3 : 1e-3) * expected);
+    if (absorber) {
+      // Elastic onset only under the weight: s = F / k_e, a fraction of a millimetre.
+      EXPECT_NEAR(last(t, "ea_load_N"), expected, 0.01 * expected);
+      EXPECT_LT(last(t, "ea_stroke_m"), 1e-3);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace seatsim
