@@ -413,7 +413,8 @@ Field restraint_section() {
       {
           choice("type", {"none", "lap", "lap_diagonal_left", "lap_diagonal_right", "lap_double_harness"}, "none",
                  "Configuration; lap_diagonal_left: the shoulder belt crosses the left shoulder."),
-          section("anchors", "Anchor points in aircraft axes (on the airframe or the rigid seat, which move together).",
+          section("anchors", "Anchor points in aircraft axes: on the airframe, unless seat.structure.anchor_nodes or "
+                  "seat.energy_absorber.anchors put them on the seat (they then move with it).",
                   {
                       vector3("A1", dim::kLength, std::nullopt, "Lap belt, left side."),
                       vector3("A2", dim::kLength, std::nullopt, "Lap belt, right side."),
