@@ -15,7 +15,7 @@ description: >-
 simulation:
   duration: 0.15 s         # the paper reports SI at 0.15 s
   output_interval: 0.5 ms
-  integrator: dormand_prince   # as cami-sled (Adams-Moulton's step underflow with sliding belts)
+  integrator: dormand_prince   # as cami-sled (the paper used Adams-Moulton)
 crash:
   pulse:
     shape: trapezoid       # "approximately trapezoidal" (paper)
@@ -69,8 +69,7 @@ restraint:
   type: lap_diagonal_left  # "lap belt and diagonal shoulder belt" (paper); assumption: over the left shoulder
   anchors:
     # Assumption: lap anchors 0.5 m apart, 50 mm behind the seat reference point and 80 mm above
-    # the pan, near the H-point height (86 mm above the pan, data.md 1.4 [V2]). Lower anchors
-    # make the belt slide under the lone pelvis ellipsoid (docs/restraint.md: no thigh contact).
+    # the pan, near the H-point height (86 mm above the pan, data.md 1.4 [V2]).
     A1: [-0.05 m, 0.25 m, 0.08 m]
     A2: [-0.05 m, -0.25 m, 0.08 m]
     # Assumption: shoulder belt anchor behind and above the left shoulder.

@@ -16,8 +16,7 @@ description: >-
 simulation:
   duration: 0.2 s          # covers the pulse (0.1 s) and the occupant's rebound
   output_interval: 0.5 ms
-  # The paper used Adams-Moulton; on this case it currently stops with a step underflow when the
-  # shoulder belt slides (a non-smooth right-hand side), so the demo uses Dormand-Prince.
+  # As cami-sled: Dormand-Prince (the paper used Adams-Moulton).
   integrator: dormand_prince
 crash:
   pulse:
@@ -206,8 +205,7 @@ restraint:
   type: lap_diagonal_left  # "lap belt and diagonal shoulder belt" (paper); assumption: over the left shoulder
   anchors:
     # Assumption: lap anchors 0.5 m apart, 50 mm behind the seat reference point and 80 mm above
-    # the pan, near the H-point height (86 mm above the pan, data.md 1.4 [V2]). Lower anchors
-    # make the belt slide under the lone pelvis ellipsoid (docs/restraint.md: no thigh contact).
+    # the pan, near the H-point height (86 mm above the pan, data.md 1.4 [V2]).
     A1: [-0.05 m, 0.25 m, 0.08 m]
     A2: [-0.05 m, -0.25 m, 0.08 m]
     # Assumption: shoulder belt anchor behind and above the left shoulder.
