@@ -70,7 +70,7 @@ seatsim_module(report    DEPS seatsim_io seatsim_injury nlohmann_json::nlohmann_
 seatsim_module(io        DEPS seatsim_units seatsim_math yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 seatsim_module(compare   DEPS seatsim_injury nlohmann_json::nlohmann_json fmt::fmt)
 seatsim_module(sim       DEPS seatsim_io seatsim_crash seatsim_occupant seatsim_dynamics seatsim_integrate
-                              seatsim_contact seatsim_restraint seatsim_injury seatsim_report)
+                              seatsim_contact seatsim_restraint seatsim_seat seatsim_injury seatsim_report)
 target_include_directories(seatsim_io PUBLIC ${PROJECT_BINARY_DIR}/generated)
 include(src/sweep/sweep.cmake)  # seatsim_module(sweep ...) with MPI
 

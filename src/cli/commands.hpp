@@ -15,6 +15,7 @@ void add_show_command(CLI::App& app);
 void add_cases_command(CLI::App& app);
 void add_schema_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);  // sweep.cpp
+void add_static_command(CLI::App& app);
 
 }  // namespace seatsim::cli
 

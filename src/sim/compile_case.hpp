@@ -16,5 +16,7 @@ void compile_restraint(const Case& c, Model& m);
 void check_standard_test_keys(const Case& c);
 void compile_standard_test(const Case& c, CrashModel& m);
 void add_standard_test_assumptions(const Case& c, Model& m);
+// Finite-element seat and energy absorber (compile_seat.cpp); after the seat planes and anchors.
+void compile_seat_structure(const Case& c, Model& m);
 
 }  // namespace seatsim
