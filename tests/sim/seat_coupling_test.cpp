@@ -220,17 +220,18 @@ TEST(FiniteElementSeat, FloorCarriesTheRestingOccupantsPanLoad) {
 namespace seatsim {
 namespace {
 
-// The example seat with 1 in x 0.065 in tubes (the seat module's fixture) under the same sled
-// pulse: the lap-belt loads on the rear pan corners exceed the tubes' fully plastic moment
-// (σy Z = 241 MPa x 0.93 cm³ = 225 N m, against about 2 kN m), hinges form, and the run reports
-// the events and the collapse, with the seat channels NaN after it.
+// The example seat with 3/4 in x 0.049 in tubes under the same sled pulse: the lap-belt loads on
+// the rear pan corners far exceed the tubes' fully plastic moment (σy Z = 241 MPa x 0.36 cm³ =
+// 87 N m, against about 2 kN m), hinges form, and the run reports the events and the collapse,
+// with the seat channels NaN after it. (With 1 in x 0.065 in tubes the seat hinges but, since
+// the belts hold the occupant, no longer collapses within 0.1 s.)
 TEST(FiniteElementSeat, WeakSeatHingesAndCollapseAreReported) {
   std::ifstream f(std::string(SEATSIM_SOURCE_DIR) + "/cases/fe-seat-example.yaml");
   std::stringstream ss;
   ss << f.rdbuf();
   std::string t = ss.str();
   const std::string tube = "diameter: 38.1 mm, wall: 3.05 mm";
-  t.replace(t.find(tube), tube.size(), "diameter: 25.4 mm, wall: 1.65 mm");
+  t.replace(t.find(tube), tube.size(), "diameter: 19.05 mm, wall: 1.24 mm");
   t.replace(t.find("duration: 0.2 s"), 15, "duration: 0.1 s");
   const Model m = compile_model(parse_case(t, "weak-seat.yaml"));
   const RunOutput out = run_simulation(m);
@@ -240,8 +241,9 @@ TEST(FiniteElementSeat, WeakSeatHingesAndCollapseAreReported) {
   const auto& first = seat["hinge_events"][0];
   EXPECT_EQ(first["kind"], "formed");
   // The first hinge forms on the yield surface: with N small, sqrt(My² + Mz²) ≈ Mp.
-  const double mp = 241e6 * (std::pow(0.0254, 3) - std::pow(0.0254 - 2 * 0.00165, 3)) / 6.0;
-  const double n = first["axial_force_N"].get<double>(), np = 241e6 * 3.14159265358979 / 4 * (0.0254 * 0.0254 - std::pow(0.0254 - 2 * 0.00165, 2));
+  constexpr double d = 0.01905, w = 0.00124;
+  const double mp = 241e6 * (std::pow(d, 3) - std::pow(d - 2 * w, 3)) / 6.0;
+  const double n = first["axial_force_N"].get<double>(), np = 241e6 * 3.14159265358979 / 4 * (d * d - std::pow(d - 2 * w, 2));
   const double moment = std::hypot(first["moment_y_N_m"].get<double>(), first["moment_z_N_m"].get<double>());
   EXPECT_NEAR(moment / mp + (n / np) * (n / np), 1.0, 1e-6);
   EXPECT_TRUE(seat["collapsed"].get<bool>());
