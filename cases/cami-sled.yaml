@@ -63,3 +63,7 @@ restraint:
     force_strain: {units: ['%', N], points: [[2, 2780], [4, 5560], [8, 11120]]}
     friction: 0.3          # assumption: webbing on the dummy's clothing
   slack: 0 m               # assumption: belts snug, as in a sled test set-up
+injury:
+  # The paper's light-aircraft setting: the CAMI series predates 14 CFR 23.562, whose occupant
+  # limits are applied here for orientation only.
+  rule: 14cfr23.562

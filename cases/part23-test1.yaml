@@ -68,3 +68,5 @@ restraint:
     force_strain: {units: ['%', N], points: [[2, 2780], [4, 5560], [8, 11120]]}
     friction: 0.3          # assumption: webbing on the dummy's clothing
   slack: 0 m               # assumption: belts snug, as in a sled test set-up
+injury:
+  rule: 14cfr23.562         # the regulation this test is run for: pass/fail in the summary and report

@@ -89,3 +89,5 @@ cabin:
       # 100 mm. An engineering estimate, no measured seat-back curve was available.
       force_deflection: {units: [mm, N], points: [[20, 1000], [80, 3000], [100, 15000]]}
       friction: 0.3        # assumption: dummy head skin on seat-back fabric
+injury:
+  rule: 14cfr25.562         # the regulation this test is run for: pass/fail in the summary and report

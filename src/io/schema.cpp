@@ -496,6 +496,12 @@ Field build_schema() {
                                        positive(quantity("si_until", dim::kTime, std::nullopt,
                                                          "Integrate the Severity Index up to this time (the paper "
                                                          "reported it at 0.15 s); absent: the whole run.")),
+                                       choice("rule",
+                                              {"none", "14cfr23.562", "14cfr25.562", "14cfr27.562", "14cfr29.562"},
+                                              "none",
+                                              "Regulation whose occupant limits the run checks (pass/fail in "
+                                              "summary.json checks.<rule>, the printed summary and report.html), "
+                                              "as `seatsim check DIR --rule` does afterwards."),
                                    }),
                        });
   return root;

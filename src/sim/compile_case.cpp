@@ -110,6 +110,7 @@ Model compile_model(const Case& c) {
   compile_restraint(c, m);
   compile_seat_structure(c, m);
   if (c.present("injury.si_until")) m.si_until = c.number("injury.si_until");
+  m.rule = c.text("injury.rule");
   m.trajectory = integrate_aircraft_motion(m.crash, m.sim.duration);
   return m;
 }

@@ -66,6 +66,7 @@ struct Model {
   std::array<double, 3> belt_strain{}, belt_force{};  // webbing loading points (-, N)
   double belt_rate_coefficient = 0.0;                 // s/m
   std::optional<double> si_until;  // s, Severity Index integration end (injury.si_until)
+  std::string rule = "none";       // injury.rule: regulation checked at the end of the run
   std::vector<Assumption> assumptions;
 };
 

@@ -7,6 +7,7 @@
 
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/kinematics.hpp"
+#include "injury/certification_limits.hpp"
 #include "injury/compute_injury.hpp"
 #include "injury/j211_filter.hpp"
 #include "integrate/integrate.hpp"
@@ -395,6 +396,8 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   if (d.contact.dropped_events) warnings.push_back(fmt::format("{} contact events not stored", d.contact.dropped_events));
   if (d.seat.collapsed) warnings.push_back(fmt::format("the seat structure collapsed at t = {} s (summary seat)", d.seat.collapse_time));
   s["warnings"] = warnings;
+  // The case's regulation, checked as `seatsim check` does (certification_limits).
+  if (m.rule != "none" && s.contains("injury")) s["checks"] = {{m.rule, to_json(check_certification(s, m.rule))}};
   s["assumptions"] = assumptions_json(m);
   out.model = model_json(m);
   const auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
@@ -458,6 +461,9 @@ std::string format_summary(const RunOutput& out, const std::string& units) {
       r += fmt::format("  lumbar compression {:.0f} {}\n", english ? l / lbf : l, english ? "lbf" : "N");
     }
   }
+  if (s.contains("checks"))
+    for (const auto& [rule, c] : s["checks"].items())
+      r += fmt::format("  {}: {}\n", rule, c.value("overall", std::string("?")));
   if (s.contains("warnings"))
     for (const auto& w : s["warnings"]) r += fmt::format("  warning: {}\n", w.get<std::string>());
   if (out.timing.contains("wall_s")) r += fmt::format("  wall time {:.3f} s\n", out.timing["wall_s"].get<double>());
