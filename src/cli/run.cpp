@@ -46,6 +46,8 @@ void add_run_command(CLI::App& app) {
     const std::filesystem::path dir = out_dir.empty() ? std::filesystem::path("out") / model.name : std::filesystem::path(out_dir);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
+    // From here on SIGINT/SIGTERM stop the run cleanly (partial outputs marked interrupted).
+    if (!quiet) fmt::print(stderr, "seatsim: running {} ({} s) into {}\n", model.name, model.sim.duration, dir.string());
     RunOptions opt;
     opt.interrupt = &g_signal;
     const bool show_progress = !quiet && ::isatty(STDERR_FILENO) && ::isatty(STDOUT_FILENO);

@@ -1,5 +1,8 @@
 #include "io/case.hpp"
 
+#include "io/validate_text.hpp"
+
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -402,9 +405,12 @@ void Case::fail(const CaseNode& at, const std::string& message) const {
 
 Case parse_case(const std::string& text, const std::string& label) {
   Parser parser{label};
+  check_case_text(text, label);
   YAML::Node doc;
   try {
     doc = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw CaseError(label, to_mark(e.mark), "", fmt::format("nested more than {} levels deep (the YAML reader's limit)", e.depth()));
   } catch (const YAML::ParserException& e) {
     throw CaseError(label, to_mark(e.mark), "", fmt::format("YAML syntax error: {}", e.msg));
   }
@@ -425,9 +431,10 @@ Case load_case(const std::filesystem::path& file) {
   if (std::filesystem::is_directory(file, ec)) throw CaseError(label, {}, "", "is a directory, not a case file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw CaseError(label, {}, "", "cannot be opened for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  // Read at most one byte past the limit, so /dev/zero or a huge file is refused, not read.
+  std::string text(kMaxCaseFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.find('\0') != std::string::npos) throw CaseError(label, {}, "", "is not a text file (it holds NUL bytes)");
   return parse_case(text, label);
 }

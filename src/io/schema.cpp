@@ -60,6 +60,14 @@ Field boolean(std::string key, bool def, std::string doc) {
   f.doc = std::move(doc);
   return f;
 }
+Field integer(std::string key, std::string def, std::string doc) {
+  Field f;
+  f.key = std::move(key);
+  f.kind = FieldKind::integer;
+  f.default_text = std::move(def);
+  f.doc = std::move(doc);
+  return f;
+}
 Field text(std::string key, std::optional<std::string> def, std::string doc) {
   Field f;
   f.key = std::move(key);
@@ -82,7 +90,8 @@ Field simulation_section() {
   return section(
       "simulation", "Simulation control (the paper's input category 1).",
       {
-          bounded(positive(quantity("duration", dim::kTime, "0.2 s", "Simulated time from t = 0.")), {}, 10.0),
+          positive(quantity("duration", dim::kTime, "0.2 s",
+                            "Simulated time from t = 0 (at most simulation.limits.max_duration).")),
           positive(quantity("output_interval", dim::kTime, "0.5 ms",
                             "Interval of the rows of channels.csv (criteria use their own 20 kHz record).")),
           choice("integrator", {"adams_moulton", "dormand_prince"}, "adams_moulton",
@@ -115,6 +124,17 @@ Field simulation_section() {
                       boolean("contacts", true, "Block 9: contact with the aircraft interior."),
                       boolean("injury", true, "Block 10: injury criteria."),
                       boolean("joints", true, "Joint reaction forces and moments (beyond the paper)."),
+                  }),
+          // Size limits (hardening, issue 11): a case beyond them is refused before the run, so a
+          // typo (10 s for 0.1 s, 1 us for 1 ms) cannot fill a disk; raise them here deliberately.
+          section("limits", "Size limits checked before the run; raise them to run a larger case.",
+                  {
+                      positive(quantity("max_duration", dim::kTime, "10 s",
+                                        "Longest simulation.duration accepted (a seat crash lasts 0.1-0.3 s).")),
+                      bounded(integer("max_samples", "20000000",
+                                      "Most values channels.csv may hold (rows x columns; 2e7 is about 250 MB "
+                                      "of text)."),
+                              1.0, {}),
                   }),
       });
 }

@@ -1,6 +1,7 @@
 #include "sim/compile_case.hpp"
 
 #include "math/rotation.hpp"
+#include "sim/validate_model.hpp"
 
 #include <fmt/format.h>
 
@@ -27,15 +28,6 @@ SimulationSettings compile_simulation(const Case& c) {
   s.rtol = c.number("simulation.tolerance.relative");
   s.atol = c.number("simulation.tolerance.absolute");
   s.output_units = c.text("simulation.output_units");
-  if (!(s.h_min <= s.h_initial)) c.fail("simulation.time_step.initial", "must not be smaller than time_step.min");
-  if (!(s.h_initial <= s.h_max)) c.fail("simulation.time_step.initial", "must not be larger than time_step.max");
-  if (s.output_interval > s.duration) c.fail("simulation.output_interval", "is longer than simulation.duration");
-  // A bound on the size of channels.csv: more rows than this is almost surely a typo (e.g. 1 us).
-  constexpr double kMaxRows = 2e6;
-  if (s.duration / s.output_interval > kMaxRows)
-    c.fail("simulation.output_interval",
-           fmt::format("would write {:.0f} rows (more than {:.0f}); use a longer interval",
-                       s.duration / s.output_interval, kMaxRows));
   auto& o = s.outputs;
   o.positions = c.flag("simulation.outputs.positions");
   o.velocities = c.flag("simulation.outputs.velocities");
@@ -102,10 +94,12 @@ Model compile_model(const Case& c) {
   m.name = c.present("name") ? c.text("name") : std::filesystem::path(c.file).stem().string();
   m.description = c.text("description");
   m.sim = compile_simulation(c);
+  validate_simulation(c, m.sim);  // before the trajectory below is sized from the duration
   m.crash = compile_crash(c);
   compile_occupant_and_seat(c, m);
   compile_restraint(c, m);
   if (c.present("injury.si_until")) m.si_until = c.number("injury.si_until");
+  validate_model(c, m);
   m.trajectory = integrate_aircraft_motion(m.crash, m.sim.duration);
   return m;
 }

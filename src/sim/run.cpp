@@ -13,6 +13,7 @@
 #include "math/rotation.hpp"
 #include "io/atomic_file.hpp"
 #include "report/write_report.hpp"
+#include "sim/instability.hpp"
 #include "sim/record.hpp"
 #include "sim/step.hpp"
 #include "version.hpp"
@@ -139,6 +140,7 @@ struct Recorder {
   RunStatus status = RunStatus::completed;
   std::string message{};
   int signal = 0;
+  InstabilityBounds bounds{};
 
   double row_time(std::size_t i) const { return std::min(static_cast<double>(i) * m.sim.output_interval, m.sim.duration); }
   double sample_time(std::size_t i) const { return static_cast<double>(i) * injury.dt_s; }
@@ -162,12 +164,15 @@ struct Recorder {
   template <class View>
   bool on_step(const View& v) {
     ++steps;
-    if (!v.y().allFinite()) {
+    // accept_step evaluated d at the accepted state: it must still be physical (sim/instability.cpp).
+    // The step is recorded either way, so the outputs show the run up to where it failed.
+    std::string unstable = check_instability(m, bounds, d, v.t());
+    record_until(v.t(), [&](double t, SimState& y) { v.interpolate(t, y); });
+    if (!unstable.empty()) {
       status = RunStatus::failed;
-      message = fmt::format("non-finite state at t = {} s", v.t());
+      message = std::move(unstable);
       return false;
     }
-    record_until(v.t(), [&](double t, SimState& y) { v.interpolate(t, y); });
     if (opt.interrupt && opt.interrupt->load() != 0) {
       status = RunStatus::interrupted;
       signal = opt.interrupt->load();
@@ -235,6 +240,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
     if (r.status != IntegrationStatus::completed) {
       out.status = (r.status == IntegrationStatus::stopped) ? RunStatus::interrupted : RunStatus::failed;
       out.failure = "while settling the occupant into the seat: " + r.message;
+      if (r.status != IntegrationStatus::stopped) out.failure += "; " + describe_stiffest_dof(m, d, r.t_reached, y_end);
       if (opt.interrupt) out.interrupt_signal = opt.interrupt->load();
     }
     y = y_end;
@@ -274,6 +280,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   prepare_injury_record(m, n_injury, injury_record);
   Recorder rec{m, d, opt, table, injury_record, n_rows, n_injury};
   rec.wall0 = wall0;
+  rec.bounds = instability_bounds(m);
   IntegrationResult result;
   if (out.status == RunStatus::completed) {
     rec.record_until(0.0, [&](double, SimState& yy) { yy = y; });
@@ -286,7 +293,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
       out.interrupt_signal = rec.signal;
     } else if (result.status != IntegrationStatus::completed) {
       out.status = RunStatus::failed;
-      out.failure = result.message;
+      out.failure = result.message + "; " + describe_stiffest_dof(m, d, result.t_reached, y_end);
     }
   }
   const double t_reached = table.rows() ? table.values[(table.rows() - 1) * table.names.size()] : 0.0;
@@ -386,8 +393,10 @@ void write_outputs(const RunOutput& out, const std::filesystem::path& dir) {
   write_file_atomic(dir / "model.json", out.model.dump(2) + "\n");
   write_file_atomic(dir / "timing.json", out.timing.dump(2) + "\n");
   write_file_atomic(dir / "summary.json", out.summary.dump(2) + "\n");
-  // report.html is drawn from the three files alone, as `seatsim report DIR` does.
-  write_report(dir);
+  // report.html is drawn from the three files alone, as `seatsim report DIR` does; a run that
+  // failed before its first row (while settling) has nothing to draw.
+  if (out.channels.rows() > 0) write_report(dir);
+  else std::filesystem::remove(dir / "report.html");  // never a previous run's report beside this summary
 }
 
 std::string format_summary(const RunOutput& out, const std::string& units) {

@@ -1,2 +1,2 @@
-# expect: simulation.output_interval: would write
+# expect: simulation.output_interval: channels.csv would hold
 simulation: {duration: 10 s, output_interval: 1 us}
