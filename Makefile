@@ -10,11 +10,15 @@ deps:
 	@bash tools/deps.sh
 
 build: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD) $(if $(wildcard $(BUILD)/CMakeCache.txt),,$(if $(shell command -v ninja),-G Ninja)) \
+	  -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j $(JOBS)
 
 demo: build
 	$(BUILD)/seatsim run cases/cami-sled.yaml -o out/cami-sled
 
-test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+# The suite in stages (tools/test.sh): Release build and tests, then a clang build with
+# AddressSanitizer + UndefinedBehaviorSanitizer running the tests again, then 60 s of fuzzing of
+# the case loader; each stage's wall time is printed at the end.
+test:
+	BUILD=$(BUILD) JOBS=$(JOBS) CMAKE_FLAGS="$(CMAKE_FLAGS)" bash tools/test.sh

@@ -5,8 +5,8 @@ include(GoogleTest)
 # regression/), each linked against the whole core so a test may use any module it needs.
 file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
-  if(IS_DIRECTORY ${dir})
-    get_filename_component(name ${dir} NAME)
+  get_filename_component(name ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND NOT name STREQUAL "fuzz")  # fuzz/: the libFuzzer target, below
     file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(srcs)
       add_executable(test_${name} ${srcs})
@@ -20,3 +20,9 @@ foreach(dir ${test_dirs})
     endif()
   endif()
 endforeach()
+
+# The case-loader fuzzer (issue 11), in the sanitizer build of `make test` (tools/test.sh).
+option(SEATSIM_FUZZ "Build the libFuzzer target tests/fuzz (clang)" OFF)
+if(SEATSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -58,7 +58,7 @@ TEST(Cli, EveryBrokenCaseExitsTwoWithItsMessageAndWritesNothing) {
     EXPECT_FALSE(std::filesystem::exists(out)) << "bad input must not create " << out;
     ++n;
   }
-  EXPECT_GE(n, 15);
+  EXPECT_GE(n, 40);  // issue 11: at least 40 broken files (the 10 MB one is made by hardening_test.cpp)
 }
 
 TEST(Cli, MissingCaseFileExitsTwo) {

@@ -1,0 +1,3 @@
+# expect: seat.pan_length: '30 deg': expected length
+seat:
+  pan_length: 30 deg

@@ -1,0 +1,3 @@
+# expect: simulation.outputs.positions: expected true or false, got 'maybe'
+simulation:
+  outputs: {positions: maybe}

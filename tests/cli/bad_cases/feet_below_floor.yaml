@@ -1,0 +1,2 @@
+# expect: seat.floor_height: the feet would start
+seat: {floor_height: 0.2 m}

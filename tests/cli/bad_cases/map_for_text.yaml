@@ -1,0 +1,2 @@
+# expect: name: expected text, got a map
+name: {first: a}

@@ -1,0 +1,3 @@
+# expect: cushions.pan.friction: must be at least 0
+cushions:
+  pan: {friction: -0.1}

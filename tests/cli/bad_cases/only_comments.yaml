@@ -1,0 +1,4 @@
+# expect: the case file is empty
+# nothing but comments
+
+# here

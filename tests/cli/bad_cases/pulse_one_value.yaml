@@ -1,0 +1,2 @@
+# expect: crash.pulse:
+crash: {pulse: {shape: half_sine, peak: 21 g}}

@@ -1,0 +1,3 @@
+# expect: YAML syntax error: the referenced anchor is not defined
+simulation:
+  duration: *missing

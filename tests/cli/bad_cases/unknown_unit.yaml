@@ -1,0 +1,3 @@
+# expect: simulation.duration: '1 fortnight'
+simulation:
+  duration: 1 fortnight

@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# `make test`: the whole suite in stages, each one's wall time printed at the end (issue 11).
+#   deps        tools/deps.sh (Debian and npm packages)
+#   build       Release build in $BUILD (default build/): everything, benches included
+#   tests       ctest in $BUILD
+#   asan-build  clang build in $ASAN_BUILD (default build-asan/) of seatsim_core, the CLI, the test
+#               programs and the case-loader fuzzer, with AddressSanitizer and
+#               UndefinedBehaviorSanitizer (-fno-sanitize-recover: the first report fails) at -O1
+#   asan-tests  the same ctest suite on those binaries (less the headless-browser test, which
+#               exercises JavaScript, not C++)
+#   fuzz        fuzz_case_loader for a fixed $FUZZ_SECONDS (60) on a copy of tests/fuzz/corpus/
+#               and tests/cli/bad_cases/ in $ASAN_BUILD/fuzz-corpus; a finding fails the stage
+# SEATSIM_SANITIZERS=0 skips the three sanitizer stages (a quick local run; CI never sets it).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${BUILD:-build}
+ASAN_BUILD=${ASAN_BUILD:-build-asan}
+JOBS=${JOBS:-$(nproc)}
+FUZZ_SECONDS=${FUZZ_SECONDS:-60}
+CMAKE_FLAGS=${CMAKE_FLAGS:-}
+
+names=()
+times=()
+report() {
+  echo
+  echo "== make test: stage times (wall)"
+  local total=0
+  for i in "${!names[@]}"; do
+    printf '   %-11s %7.1f s\n' "${names[$i]}" "${times[$i]}"
+    total=$(awk -v a="$total" -v b="${times[$i]}" 'BEGIN { print a + b }')
+  done
+  printf '   %-11s %7.1f s\n' total "$total"
+}
+trap report EXIT
+
+stage() {
+  local name=$1
+  shift
+  echo "== stage $name: $*"
+  local t0 t1
+  t0=$(date +%s.%N)
+  local rc=0
+  "$@" || rc=$?
+  t1=$(date +%s.%N)
+  names+=("$name")
+  times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }')")
+  if ((rc != 0)); then
+    echo "== stage $name FAILED (exit $rc)"
+    exit "$rc"
+  fi
+}
+
+# Ninja for a new build folder (faster no-op and parallel scheduling); an existing folder keeps
+# the generator it was configured with (CMake refuses to switch).
+generator() {
+  if [[ ! -f "$1/CMakeCache.txt" ]] && command -v ninja >/dev/null 2>&1; then echo "-G Ninja"; fi
+}
+
+configure_and_build() {
+  # shellcheck disable=SC2046,SC2086
+  cmake -S . -B "$BUILD" $(generator "$BUILD") -DCMAKE_BUILD_TYPE=Release $CMAKE_FLAGS
+  cmake --build "$BUILD" -j "$JOBS"
+}
+
+asan_build() {
+  # -O1: a third of the compile time of -O3 and still fast enough to run the suite; line tables
+  # give sanitizer reports file:line at little cost. fuzzer-no-link adds the coverage the fuzzer
+  # steers by (the whole core, so it sees deep into compile_model).
+  # shellcheck disable=SC2046
+  cmake -S . -B "$ASAN_BUILD" $(generator "$ASAN_BUILD") -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS_RELEASE="-O1 -gline-tables-only" \
+    -DSEATSIM_SANITIZE=fuzzer-no-link,address,undefined -DSEATSIM_FUZZ=ON -DSEATSIM_BENCH=OFF
+  cmake --build "$ASAN_BUILD" -j "$JOBS"
+}
+
+sanitizer_env() {
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+}
+
+asan_tests() {
+  sanitizer_env
+  (cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS" -E '^report\.BrowserShowsRunData$')
+}
+
+fuzz() {
+  sanitizer_env
+  local corpus="$ASAN_BUILD/fuzz-corpus" findings="$ASAN_BUILD/fuzz-findings"
+  rm -rf "$corpus" "$findings"
+  mkdir -p "$corpus" "$findings"
+  cp tests/fuzz/corpus/* tests/cli/bad_cases/* "$corpus"/
+  # One process, fixed wall time; an input may take at most 10 s (a hang is a finding too).
+  if ! "$ASAN_BUILD/tests/fuzz/fuzz_case_loader" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 \
+      -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" "$corpus"; then
+    echo "fuzz: finding(s) in $findings/: fix the bug, then add the input to tests/fuzz/regressions/"
+    return 1
+  fi
+}
+
+stage deps bash tools/deps.sh
+stage build configure_and_build
+stage tests bash -c "cd '$BUILD' && ctest --output-on-failure -j '$JOBS'"
+if [[ "${SEATSIM_SANITIZERS:-1}" != 0 ]]; then
+  stage asan-build asan_build
+  stage asan-tests asan_tests
+  stage fuzz fuzz
+fi
