@@ -1,6 +1,7 @@
 #include "sim/compile_case.hpp"
 
 #include "math/rotation.hpp"
+#include "sim/instability.hpp"
 #include "sim/validate_model.hpp"
 
 #include <fmt/format.h>
@@ -100,6 +101,7 @@ Model compile_model(const Case& c) {
   compile_restraint(c, m);
   if (c.present("injury.si_until")) m.si_until = c.number("injury.si_until");
   validate_model(c, m);
+  m.assumptions.push_back({"run.instability_bounds", "", kInstabilityAssumption});
   m.trajectory = integrate_aircraft_motion(m.crash, m.sim.duration);
   return m;
 }

@@ -42,8 +42,9 @@ InstabilityBounds instability_bounds(const Model& m) {
   }
   b.speed_scale = dv + m.crash.gravity * m.sim.duration + 2.0 * w + 1.0;
   // Joints pass momentum from the torso to the limbs (a whip), so a light part may outrun the
-  // body: a factor 10 on V is beyond any flail measured in sled tests (hands and feet reach about
-  // twice the impact speed) and is crossed within a few steps by an exponential blow-up.
+  // body, but not by an order of magnitude (the energy bound below caps the whole body); an
+  // exponential blow-up crosses a factor 10 on V within a few steps. An engineering margin, not
+  // a measured value.
   b.max_speed = 10.0 * b.speed_scale;
   // The same speed at the tip of the smallest segment, about 5 cm from its centre (the neck):
   // a rotation faster than that has no physical cause.

@@ -24,6 +24,12 @@ struct InstabilityBounds {
 
 InstabilityBounds instability_bounds(const Model& m);
 
+// The margins above, for the run's `assumptions` (compile_model lists it).
+inline constexpr const char* kInstabilityAssumption =
+    "assumption: a run is numerically unstable (status failed) beyond 10 V segment speed, 10 V / 0.05 m angular "
+    "speed, 10 x 1/2 M V^2 kinetic energy relative to the aircraft, or a contact deeper than the surface's own "
+    "size; V = aircraft velocity change + g x duration + 2 m x aircraft rate + 1 m/s (docs/hardening.md)";
+
 // Empty when the evaluated state in d (accept_step evaluated it at the accepted (t, y)) is within
 // the bounds; otherwise one line naming t, the segment and the quantity. Allocates only then.
 std::string check_instability(const Model& m, const InstabilityBounds& b, const SimData& d, double t);
