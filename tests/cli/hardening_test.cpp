@@ -148,9 +148,9 @@ TEST(Hardening, TenMegabyteFileGeneratedHereIsRefused) {
   std::filesystem::create_directories(d);
   {
     // A plausible-looking case: a tabulated x acceleration of 400 000 rows.
-    std::ofstream f(d / "huge.yaml");
-    f << "crash:\n  acceleration:\n    x:\n      units: [s, g]\n      points:\n";
-    for (int i = 0; f.tellp() < (10 << 20); ++i) f << "        - [" << i * 1e-6 << ", 1.0]\n";
+    std::string text = "crash:\n  acceleration:\n    x:\n      units: [s, g]\n      points:\n";
+    for (int i = 0; text.size() < (10u << 20); ++i) text += "        - [" + std::to_string(i * 1e-6) + ", 1.0]\n";
+    std::ofstream(d / "huge.yaml", std::ios::binary) << text;
   }
   ASSERT_GE(std::filesystem::file_size(d / "huge.yaml"), 10u << 20);
   const Result r = run("run " + (d / "huge.yaml").string() + " -o " + (d / "out").string());
