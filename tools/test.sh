@@ -63,13 +63,13 @@ configure_and_build() {
 }
 
 asan_build() {
-  # -O1: a third of the compile time of -O3 and still fast enough to run the suite; line tables
-  # give sanitizer reports file:line at little cost. fuzzer-no-link adds the coverage the fuzzer
-  # steers by (the whole core, so it sees deep into compile_model).
+  # -O1: the usual level for sanitizer builds (clang's -O1 keeps ASan reports exact), well below
+  # the compile time of -O3; line tables give reports file:line at little cost. The fuzz target
+  # adds libFuzzer's coverage to the loader sources it compiles itself (tests/fuzz/CMakeLists.txt).
   # shellcheck disable=SC2046
   cmake -S . -B "$ASAN_BUILD" $(generator "$ASAN_BUILD") -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS_RELEASE="-O1 -gline-tables-only" \
-    -DSEATSIM_SANITIZE=fuzzer-no-link,address,undefined -DSEATSIM_FUZZ=ON -DSEATSIM_BENCH=OFF
+    -DSEATSIM_SANITIZE=address,undefined -DSEATSIM_FUZZ=ON -DSEATSIM_BENCH=OFF
   cmake --build "$ASAN_BUILD" -j "$JOBS"
 }
 

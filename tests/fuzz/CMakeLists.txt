@@ -1,15 +1,20 @@
-# The libFuzzer target for the case-file loader (clang only: -fsanitize=fuzzer). Configure with
-# -DSEATSIM_FUZZ=ON -DSEATSIM_SANITIZE=fuzzer-no-link,address,undefined so the code carries
-# coverage instrumentation and the sanitizers; tools/test.sh does this in build-asan.
-# It links only what parse_case + compile_model need (the case -> Model sources of src/sim and
-# the modules under them), not the run, the report or the seat, so it is built first and fast.
+# The libFuzzer target for the case-file loader (clang only: -fsanitize=fuzzer). tools/test.sh
+# builds it in build-asan (-DSEATSIM_FUZZ=ON -DSEATSIM_SANITIZE=address,undefined).
+# It compiles the loader itself — src/io, src/units and the case -> Model sources of src/sim —
+# with libFuzzer's coverage instrumentation (fuzzer-no-link), so the fuzzer is steered by what it
+# explores there, and links the modules under them (occupant, contact, ...) as the test suite
+# uses them: coverage everywhere would slow the sanitizer test run many times over.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SEATSIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
 set(loader_srcs compile_case compile_occupant compile_restraint validate_model record)
 list(TRANSFORM loader_srcs PREPEND ${PROJECT_SOURCE_DIR}/src/sim/)
 list(TRANSFORM loader_srcs APPEND .cpp)
-add_executable(fuzz_case_loader case_loader_fuzz.cpp ${loader_srcs})
-target_link_libraries(fuzz_case_loader PRIVATE seatsim_io seatsim_crash seatsim_occupant seatsim_dynamics
-                                               seatsim_contact seatsim_restraint seatsim_injury)
+file(GLOB io_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp ${PROJECT_SOURCE_DIR}/src/units/*.cpp)
+add_executable(fuzz_case_loader case_loader_fuzz.cpp ${loader_srcs} ${io_srcs})
+target_include_directories(fuzz_case_loader PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(fuzz_case_loader PRIVATE seatsim_crash seatsim_occupant seatsim_dynamics seatsim_contact
+                                               seatsim_restraint seatsim_injury yaml-cpp nlohmann_json::nlohmann_json
+                                               fmt::fmt)
+target_compile_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer)
