@@ -7,7 +7,8 @@
 #               programs and the case-loader fuzzer, with AddressSanitizer and
 #               UndefinedBehaviorSanitizer (-fno-sanitize-recover: the first report fails) at -O1
 #   asan-tests  the same ctest suite on those binaries (less the headless-browser test, which
-#               exercises JavaScript, not C++)
+#               exercises JavaScript, not C++, and the regression references, which run the
+#               example cases end to end through code the other tests already cover)
 #   fuzz        fuzz_case_loader for a fixed $FUZZ_SECONDS (60) on a copy of tests/fuzz/corpus/
 #               and tests/cli/bad_cases/ in $ASAN_BUILD/fuzz-corpus; a finding fails the stage
 # SEATSIM_SANITIZERS=0 skips the three sanitizer stages (a quick local run; CI never sets it).
@@ -81,7 +82,7 @@ sanitizer_env() {
 
 asan_tests() {
   sanitizer_env
-  (cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS" -E '^report\.BrowserShowsRunData$')
+  (cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS" -E '^report\.BrowserShowsRunData$|ReferenceCase')
 }
 
 fuzz() {

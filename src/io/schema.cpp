@@ -466,6 +466,22 @@ Field restraint_section() {
           bounded(quantity("slack", dim::kLength, "0 m", "Slack of each section, taken up after the occupant settles."),
                   0.0, 1.0),
           bounded(quantity("preload", dim::kForce, "0 N", "Preload of each section instead of slack."), 0.0, 5000.0),
+          section("reel", "Inertia reels (retractors) at the shoulder-strap anchors, beyond the paper: unlocked, a "
+                  "reel keeps its strap taut at the retraction force and pays out freely; it locks when the payout "
+                  "rate or acceleration exceeds its threshold, then pays out only against the spool. No defaults: "
+                  "give the retractor's data.",
+                  {
+                      boolean("enabled", false, "Put a reel at A3 (and A4 for the double harness)."),
+                      positive(quantity("retraction_force", dim::kForce, std::nullopt,
+                                        "Strap tension while unlocked.")),
+                      positive(quantity("lock_payout_rate", dim::kVelocity, std::nullopt,
+                                        "Locks when the payout rate exceeds this (webbing-sensitive).")),
+                      positive(quantity("lock_payout_acceleration", dim::kAcceleration, std::nullopt,
+                                        "Locks when the payout acceleration exceeds this.")),
+                      table("spool", {dim::kLength, dim::kForce}, {"payout", "force"},
+                            "Spool loading points 1, 2, 3 of force against payout after locking (film-spool "
+                            "tightening), with the hysteresis of the paper's Fig. 4."),
+                  }),
       });
 }
 

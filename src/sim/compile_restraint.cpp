@@ -77,6 +77,30 @@ void compile_restraint(const Case& c, Model& m) {
       sec.min_contact_z = lap_floor_z;
     }
   }
+  if (c.flag("restraint.reel.enabled")) {
+    if (r.configuration == RestraintConfiguration::lap)
+      c.fail("restraint.reel.enabled", "a lap belt has no shoulder strap to put a reel on");
+    for (const char* k : {"restraint.reel.retraction_force", "restraint.reel.spool"})
+      if (!c.present(k)) c.fail("restraint.reel", fmt::format("{} is required when the reel is enabled", k));
+    if (!c.present("restraint.reel.lock_payout_rate") && !c.present("restraint.reel.lock_payout_acceleration"))
+      c.fail("restraint.reel", "give lock_payout_rate or lock_payout_acceleration (or both)");
+    const Table& sp = c.table("restraint.reel.spool");
+    if (sp.x.size() != 3) c.fail("restraint.reel.spool", fmt::format("needs exactly three points, got {}", sp.x.size()));
+    InertiaReelModel reel;
+    reel.present = true;
+    reel.retraction_force = c.number("restraint.reel.retraction_force");
+    if (c.present("restraint.reel.lock_payout_rate")) reel.lock_payout_rate = c.number("restraint.reel.lock_payout_rate");
+    if (c.present("restraint.reel.lock_payout_acceleration"))
+      reel.lock_payout_acceleration = c.number("restraint.reel.lock_payout_acceleration");
+    reel.spool = ForceDeflectionCurve{{sp.x[0], sp.x[1], sp.x[2]}, {sp.y[0], sp.y[1], sp.y[2]}, 0.0};
+    try {
+      check_inertia_reel(reel, "restraint.reel");
+    } catch (const std::invalid_argument& e) {
+      c.fail("restraint.reel", e.what());
+    }
+    for (int s = kShoulderSection; s < kBeltSectionCount; ++s)
+      if (section_active(r.configuration, s)) r.sections[static_cast<std::size_t>(s)].reel = reel;
+  }
   m.belt_slack = c.number("restraint.slack");
   m.belt_preload = c.number("restraint.preload");
   if (m.belt_slack > 0 && m.belt_preload > 0) c.fail("restraint.preload", "give slack or preload, not both");

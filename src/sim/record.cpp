@@ -77,6 +77,10 @@ std::vector<std::string> channel_names(const Model& m) {
       if (section_active(m.restraint.configuration, s)) {
         n.push_back(section_name(m, s) + "_tension_N");
         n.push_back(section_name(m, s) + "_length_m");
+        if (m.restraint.sections[static_cast<std::size_t>(s)].reel.present) {
+          n.push_back(section_name(m, s) + "_reel_payout_m");
+          n.push_back(section_name(m, s) + "_reel_locked_1");
+        }
       }
     for (const char* c : {"pelvis_belt_load_N", "chest_belt_load_N", "lap_contact_x_m", "lap_contact_y_m",
                           "lap_contact_z_m", "lap_above_asis_m", "submarining_1"})
@@ -153,6 +157,10 @@ void append_channel_row(const Model& m, const SimData& d, double t, ChannelTable
       if (section_active(m.restraint.configuration, s)) {
         put(f.sections[static_cast<std::size_t>(s)].tension_anchor);
         put(f.sections[static_cast<std::size_t>(s)].length);
+        if (m.restraint.sections[static_cast<std::size_t>(s)].reel.present) {
+          put(f.sections[static_cast<std::size_t>(s)].reel_payout);
+          put(f.sections[static_cast<std::size_t>(s)].reel_locked ? 1.0 : 0.0);
+        }
       }
     put(f.pelvis_belt_load.norm());
     put(f.chest_belt_load.norm());

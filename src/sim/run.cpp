@@ -418,6 +418,16 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   return out;
 }
 
+nlohmann::ordered_json find_initial_position(const Model& model) {
+  Model m = model;
+  m.sim.duration = m.sim.output_interval;
+  const RunOutput out = run_simulation(m);
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const char* k : {"settling", "initial_position", "failure"})
+    if (out.summary.contains(k)) j[k] = out.summary[k];
+  return j;
+}
+
 void write_outputs(const RunOutput& out, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   write_file_atomic(dir / "channels.csv", to_csv(out.channels));

@@ -39,6 +39,11 @@ struct RunOutput {
 
 RunOutput run_simulation(const Model& model, const RunOptions& options = {});
 
+// The seated initial position alone, as `seatsim show` prints it: the same procedure as a run
+// (settle under gravity, fit the belts), stopped one output interval after t = 0. Returns the
+// summary's "settling" and "initial_position" objects (or "failure" when settling failed).
+nlohmann::ordered_json find_initial_position(const Model& model);
+
 // Writes channels.csv, summary.json, model.json and timing.json into dir (created if needed),
 // each atomically; summary.json last, so its presence means the set is complete.
 void write_outputs(const RunOutput& out, const std::filesystem::path& dir);

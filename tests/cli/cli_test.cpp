@@ -111,6 +111,31 @@ TEST(Cli, ShowPrintsTheExpandedCaseThatParsesBack) {
   std::filesystem::remove_all(d);
 }
 
+// `seatsim show` prints the seated initial position the run finds (issue 5): the same numbers as
+// the run's summary.json initial_position (the same settling procedure, deterministic).
+TEST(Cli, ShowPrintsTheSettledInitialPositionOfTheRun) {
+  const Result r = run("show " + (kSource / "cases/cami-sled.yaml").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::size_t at = r.out.find("#   pelvis ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  double x = 0, y = 0, z = 0, pitch = 0;
+  ASSERT_EQ(std::sscanf(r.out.c_str() + at, "#   pelvis x %lf m y %lf m z %lf m pitch %lf deg", &x, &y, &z, &pitch), 4)
+      << r.out.substr(at, 120);
+  const auto d = tmpdir("show-run");
+  ASSERT_EQ(run("run " + (kSource / "cases/cami-sled.yaml").string() + " -q -o " + d.string()).code, 0);
+  std::ifstream in(d / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  const auto& p = s["initial_position"]["pelvis"];
+  EXPECT_NEAR(x, p["position_m"][0].get<double>(), 1e-4);
+  EXPECT_NEAR(z, p["position_m"][2].get<double>(), 1e-4);
+  EXPECT_NEAR(pitch, p["pitch_deg"].get<double>(), 1e-2);
+  EXPECT_NE(run("show --no-settle " + (kSource / "cases/cami-sled.yaml").string()).out.find("pelvis"),
+            std::string::npos);  // the case itself still names its pelvis pitch
+  EXPECT_EQ(run("show --no-settle " + (kSource / "cases/cami-sled.yaml").string()).out.find("# Seated initial"),
+            std::string::npos);
+  std::filesystem::remove_all(d);
+}
+
 // `seatsim static`: the finite-element example seat under the 25.561 forward factor; a rigid seat
 // or an unknown condition is bad input.
 TEST(Cli, StaticReportsCollapseFirstHingeAndReactions) {

@@ -7,13 +7,14 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SEATSIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
-set(loader_srcs compile_case compile_occupant compile_restraint validate_model record)
+set(loader_srcs compile_case compile_occupant compile_restraint compile_seat compile_standard_test validate_model
+                record seat_outputs seat_coupling)
 list(TRANSFORM loader_srcs PREPEND ${PROJECT_SOURCE_DIR}/src/sim/)
 list(TRANSFORM loader_srcs APPEND .cpp)
 file(GLOB io_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp ${PROJECT_SOURCE_DIR}/src/units/*.cpp)
 add_executable(fuzz_case_loader case_loader_fuzz.cpp ${loader_srcs} ${io_srcs})
 target_include_directories(fuzz_case_loader PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(fuzz_case_loader PRIVATE seatsim_crash seatsim_occupant seatsim_dynamics seatsim_contact
+target_link_libraries(fuzz_case_loader PRIVATE seatsim_crash seatsim_occupant seatsim_dynamics seatsim_contact seatsim_seat
                                                seatsim_restraint seatsim_injury yaml-cpp nlohmann_json::nlohmann_json
                                                fmt::fmt)
 target_compile_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer-no-link)

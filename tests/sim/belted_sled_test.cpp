@@ -10,6 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "io/case.hpp"
 #include "sim/compile_case.hpp"
@@ -79,6 +82,74 @@ TEST(Submarining, UprightCaseKeepsTheLapBeltBelowTheAsisInThePulse) {
   }
   EXPECT_LT(best, 0.0);
   EXPECT_GT(best, -0.2);  // and it was judged at all (the belt was loaded above 1 kN)
+}
+
+}  // namespace
+}  // namespace seatsim
+
+namespace seatsim {
+namespace {
+
+// Inertia reel on the shoulder strap (restraint.reel): before it locks the strap is held at the
+// retraction force (the reel pays out freely); it locks in the pulse; afterwards it pays out only
+// against the spool, so the strap's anchor-side tension follows the spool's loading curve of the
+// payout since locking (test values for the retractor, not a product's data).
+TEST(InertiaReel, HoldsRetractionForceThenLocksAndPaysOutAgainstTheSpool) {
+  std::ifstream f(std::string(SEATSIM_SOURCE_DIR) + "/cases/cami-sled.yaml");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string t = ss.str() + R"(
+  reel:
+    enabled: true
+    retraction_force: 10 N
+    lock_payout_rate: 0.05 m/s
+    spool: {units: [mm, N], points: [[5, 1000], [20, 5000], [40, 12000]]}
+)";
+  // The reel keys belong in the restraint section: move the appended block there.
+  const std::size_t r = t.find("restraint:\n");
+  const std::string block = t.substr(t.rfind("\n  reel:") + 1);
+  t = t.substr(0, t.rfind("\n  reel:") + 1);
+  t.insert(t.find("\n", r) + 1, block);
+  const RunOutput out = run_simulation(compile_model(parse_case(t, "reel.yaml")));
+  ASSERT_EQ(out.status, RunStatus::completed) << out.failure;
+  const ChannelTable& c = out.channels;
+  const auto col = [&](const char* n) { return static_cast<std::size_t>(c.column(n)); };
+  ASSERT_GE(c.column("shoulder_reel_payout_m"), 0);
+  std::size_t lock_row = c.rows();
+  for (std::size_t i = 0; i < c.rows(); ++i)
+    if (c.at(i, col("shoulder_reel_locked_1")) > 0.5) {
+      lock_row = i;
+      break;
+    }
+  ASSERT_LT(lock_row, c.rows()) << "the reel never locked";
+  EXPECT_LT(c.at(lock_row, 0), 0.05) << "locks early in the pulse";
+  for (std::size_t i = 1; i + 1 < lock_row; ++i)
+    EXPECT_NEAR(c.at(i, col("shoulder_tension_N")), 10.0, 1e-6) << "t = " << c.at(i, 0);
+  // Loading branch after locking: tension = spool(payout - payout at lock), the curve of the
+  // table through its points (linear between them).
+  const double p0 = c.at(lock_row, col("shoulder_reel_payout_m"));
+  const auto spool = [](double x) {
+    const double xs[] = {0.0, 0.005, 0.020, 0.040}, fs[] = {0.0, 1000.0, 5000.0, 12000.0};
+    for (int k = 1; k < 4; ++k)
+      if (x <= xs[k]) return fs[k - 1] + (fs[k] - fs[k - 1]) * (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
+    return 12000.0 + (x - 0.040) * 7000.0 / 0.020;
+  };
+  double peak = 0.0;
+  int checked = 0;
+  for (std::size_t i = lock_row + 1; i < c.rows(); ++i) {
+    const double tension = c.at(i, col("shoulder_tension_N"));
+    if (tension < peak) break;  // loading branch only (unloading follows the hysteresis curve)
+    peak = tension;
+    const double x = c.at(i, col("shoulder_reel_payout_m")) - p0;
+    if (tension > 1500.0) {
+      EXPECT_NEAR(tension, spool(x), 0.03 * tension + 50.0) << "t = " << c.at(i, 0);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 5);
+  double most = 0.0;
+  for (std::size_t i = 0; i < c.rows(); ++i) most = std::max(most, c.at(i, col("shoulder_reel_payout_m")));
+  EXPECT_GT(most, p0 + 0.005) << "paid out against the spool";
 }
 
 }  // namespace
