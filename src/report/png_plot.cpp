@@ -111,7 +111,7 @@ void draw_png_plot(const PlotSpec& spec, const std::vector<double>& time, const 
   plinit();
   pladv(0);
   plschr(0.0, 0.9);
-  plvpor(0.10, 0.74, 0.11, 0.86);
+  plvpor(0.12, 0.74, 0.11, 0.86);
   plwind(x.lo, x.hi, y.lo, y.hi);
 
   if (spec.band) {  // HIC window, under the grid and the curves
@@ -170,7 +170,7 @@ void draw_png_plot(const PlotSpec& spec, const std::vector<double>& time, const 
     widest = std::max(widest, std::strlen(buf));
   }
   pllab("time (s)", "", "");
-  plmtex("l", 1.6 + 0.62 * static_cast<double>(widest), 0.5, 0.5, escaped(spec.y_label).c_str());
+  plmtex("l", 2.0 + 0.85 * static_cast<double>(widest), 0.5, 0.5, escaped(spec.y_label).c_str());
   plmtex("t", 1.2, 0.0, 0.0, escaped(spec.title).c_str());
   plschr(0.0, 0.7);
   plmtex("t", 3.4, 0.0, 0.0, escaped(heading).c_str());
