@@ -1,5 +1,6 @@
 #include "dynamics/joint_resistance.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "math/rotation.hpp"
@@ -49,7 +50,9 @@ Vec3 anisotropic_stop_moment(const JointResistance& j, const Vec3& phi, const Ve
   const Vec3 grad_s = scaled.cwiseQuotient(lim) / s;
   const Vec3 grad_e = (1.0 - 1.0 / s) * (phi / angle) + (angle / (s * s)) * grad_s;
   // J_r^-T = I - [phi]x / 2 + c [phi]x^2, c = 1/theta^2 - (1 + cos theta) / (2 theta sin theta).
-  const double c = 1.0 / (angle * angle) - (1.0 + std::cos(angle)) / (2.0 * angle * std::sin(angle));
+  // (The rotation vector's angle is at most pi; near pi, where the coefficient has a removable
+  // 0/0, sin is floored: a joint that far past a stop is lost anyway.)
+  const double c = 1.0 / (angle * angle) - (1.0 + std::cos(angle)) / (2.0 * angle * std::max(std::sin(angle), 1e-9));
   const Vec3 px = phi.cross(grad_e);
   const Vec3 jt_grad = grad_e - 0.5 * px + c * phi.cross(px);
   // The excess grows at de/dt = grad_e . phi' = (J_r^-T grad_e) . w.
