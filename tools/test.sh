@@ -82,7 +82,12 @@ sanitizer_env() {
 
 asan_tests() {
   sanitizer_env
-  (cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS" -E '^report\.BrowserShowsRunData$|ReferenceCase')
+  local mpi_test='SameSweepCsvForOneTwoThreadsAndThreeMpiRanks'
+  (cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS" -E "^report\\.BrowserShowsRunData\$|ReferenceCase|$mpi_test")
+  # OpenMPI's run-time plugins (dlopen'ed, so LeakSanitizer cannot name them in a suppression)
+  # leave allocations at exit: the MPI sweep test runs with leak detection off, address and
+  # undefined-behaviour checks on.
+  (cd "$ASAN_BUILD" && ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1 ctest --output-on-failure -R "$mpi_test")
 }
 
 fuzz() {
