@@ -83,7 +83,10 @@ sanitizer_env() {
 asan_tests() {
   sanitizer_env
   local mpi_test='SameSweepCsvForOneTwoThreadsAndThreeMpiRanks'
-  (cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS" -E "^report\\.BrowserShowsRunData\$|ReferenceCase|$mpi_test")
+  # The weak-seat collapse run takes about 30 s in Release (event-to-event plastic analysis at
+  # every step), beyond the 300 s test timeout under the sanitizers: Release only.
+  (cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS" \
+    -E "^report\\.BrowserShowsRunData\$|ReferenceCase|WeakSeatHingesAndCollapseAreReported|$mpi_test")
   # OpenMPI's run-time plugins (dlopen'ed, so LeakSanitizer cannot name them in a suppression)
   # leave allocations at exit: the MPI sweep test runs with leak detection off, address and
   # undefined-behaviour checks on.

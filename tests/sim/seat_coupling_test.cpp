@@ -232,7 +232,7 @@ TEST(FiniteElementSeat, WeakSeatHingesAndCollapseAreReported) {
   std::string t = ss.str();
   const std::string tube = "diameter: 38.1 mm, wall: 3.05 mm";
   t.replace(t.find(tube), tube.size(), "diameter: 19.05 mm, wall: 1.24 mm");
-  t.replace(t.find("duration: 0.2 s"), 15, "duration: 0.1 s");
+  t.replace(t.find("duration: 0.2 s"), 15, "duration: 0.04 s");  // collapses at about 0.034 s
   const Model m = compile_model(parse_case(t, "weak-seat.yaml"));
   const RunOutput out = run_simulation(m);
   ASSERT_EQ(out.status, RunStatus::completed) << out.failure;
