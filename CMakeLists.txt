@@ -12,6 +12,16 @@ endif()
 option(SEATSIM_TESTS "Build the test suite" ON)
 option(SEATSIM_BENCH "Build the Google Benchmark programs" ON)
 option(SEATSIM_WERROR "Treat warnings as errors" ON)
+# Unity build (CMake's, batches of source files of one target compiled as one translation unit):
+# most of a file's compile time here is parsing Eigen, fmt, nlohmann-json and GoogleTest, so
+# batching cuts the whole build about in half (issue 11, docs/performance.md). Off: one
+# translation unit per file (what an IDE or a single-file edit-compile cycle may prefer).
+option(SEATSIM_UNITY "Unity build (batches of sources per translation unit)" ON)
+set(SEATSIM_UNITY_BATCH 8 CACHE STRING "Source files per unity translation unit")
+if(SEATSIM_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${SEATSIM_UNITY_BATCH})
+endif()
 set(SEATSIM_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined (hardening issue)")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -10,6 +10,11 @@ foreach(dir ${test_dirs})
     file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(srcs)
       add_executable(test_${name} ${srcs})
+      # The unity build (SEATSIM_UNITY) batches a folder's test files; the two files that replace
+      # the global allocation functions stay translation units of their own (GCC checks new/delete
+      # pairs across what it can see inline, and a replacement belongs alone anyway).
+      set_source_files_properties(${dir}/no_allocation_test.cpp ${dir}/counting_allocator.cpp
+        TARGET_DIRECTORY test_${name} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
       target_link_libraries(test_${name} PRIVATE seatsim_core GTest::gtest GTest::gtest_main)
       target_compile_definitions(test_${name} PRIVATE
         SEATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SEATSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -13,7 +13,6 @@ namespace seatsim {
 namespace {
 
 // 1 lbf = 0.45359237 kg x 9.80665 m/s^2 (exact).
-constexpr double kLbf = 0.45359237 * kStandardGravity;
 
 // Paragraph citations per rule. Numbers (criteria.md §4.3): strap 1,750/2,000 lbf [V] (ASTM
 // WK77612); lumbar 1,500 lbf, HIC 1,000, femur 2,250 lbf [P] (FAA/industry test plans).
@@ -52,13 +51,13 @@ std::vector<CertificationLimit> build_limits() {
   for (const RuleParagraphs& p : kRules) {
     const std::string_view r = p.rule;
     t.push_back({r, "shoulder_strap_single", "injury.shoulder_strap_N", "",
-                 "restraint.upper_torso_straps", K::kAtMost, 1750.0 * kLbf, "N", p.strap, "R",
+                 "restraint.upper_torso_straps", K::kAtMost, 1750.0 * kPoundForce, "N", p.strap, "R",
                  "tension in an individual upper-torso strap <= 1,750 lbf"});
     t.push_back({r, "shoulder_straps_dual_total", "injury.shoulder_straps_total_N", "",
-                 "injury.shoulder_straps_dual", K::kAtMost, 2000.0 * kLbf, "N", p.strap, "R",
+                 "injury.shoulder_straps_dual", K::kAtMost, 2000.0 * kPoundForce, "N", p.strap, "R",
                  "total tension of dual upper-torso straps <= 2,000 lbf"});
     t.push_back({r, "lumbar_compression", "injury.lumbar_compression_N", "", "", K::kAtMost,
-                 1500.0 * kLbf, "N", p.lumbar, "R",
+                 1500.0 * kPoundForce, "N", p.lumbar, "R",
                  "compressive load between pelvis and lumbar column <= 1,500 lbf"});
     t.push_back({r, "upper_torso_straps_on_shoulder", "restraint.upper_torso_straps_on_shoulder",
                  "", "restraint.upper_torso_straps", K::kMustHold, 1.0, "flag", p.shoulder, "R",
@@ -70,10 +69,10 @@ std::vector<CertificationLimit> build_limits() {
                  "", p.hic, r == "14cfr25.562" ? "P" : "R", p.hic_note});
     if (!p.femur.empty()) {
       t.push_back({r, "femur_compression_left", "injury.femur_compression_l_N", "",
-                   "injury.leg_contact", K::kAtMost, 2250.0 * kLbf, "N", p.femur, "R",
+                   "injury.leg_contact", K::kAtMost, 2250.0 * kPoundForce, "N", p.femur, "R",
                    "axial compression in each femur <= 2,250 lbf (where leg contact can occur)"});
       t.push_back({r, "femur_compression_right", "injury.femur_compression_r_N", "",
-                   "injury.leg_contact", K::kAtMost, 2250.0 * kLbf, "N", p.femur, "R",
+                   "injury.leg_contact", K::kAtMost, 2250.0 * kPoundForce, "N", p.femur, "R",
                    "axial compression in each femur <= 2,250 lbf (where leg contact can occur)"});
     }
     t.push_back({r, "seat_remains_attached", "seat.remains_attached", "", "", K::kMustHold, 1.0,

@@ -14,7 +14,6 @@ namespace seatsim {
 namespace {
 
 // Exact definitions: lbf = 0.45359237 kg x 9.80665 m/s^2; ft = 0.3048 m; in = 0.0254 m.
-constexpr double kLbf = 0.45359237 * kStandardGravity;  // N
 
 struct UnitSuffix {
   std::string_view token;  // as written after the last '_' group, e.g. "m_s2"
@@ -25,10 +24,10 @@ constexpr UnitSuffix kUnits[] = {
     {"m_s2", ChannelQuantity::kAcceleration, 1.0},
     {"g", ChannelQuantity::kAcceleration, kStandardGravity},
     {"N_m", ChannelQuantity::kMoment, 1.0},
-    {"lbf_ft", ChannelQuantity::kMoment, kLbf * 0.3048},
-    {"lbf_in", ChannelQuantity::kMoment, kLbf * 0.0254},
+    {"lbf_ft", ChannelQuantity::kMoment, kPoundForce * 0.3048},
+    {"lbf_in", ChannelQuantity::kMoment, kPoundForce * 0.0254},
     {"kN", ChannelQuantity::kForce, 1000.0},
-    {"lbf", ChannelQuantity::kForce, kLbf},
+    {"lbf", ChannelQuantity::kForce, kPoundForce},
     {"N", ChannelQuantity::kForce, 1.0},
 };
 

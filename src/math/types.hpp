@@ -12,5 +12,7 @@ using Quat = Eigen::Quaterniond;
 inline constexpr double kPi = 3.14159265358979323846;
 // Standard gravity, CGPM 1901 (also the value of SAE J211 and 14 CFR usage).
 inline constexpr double kStandardGravity = 9.80665;  // m/s^2
+// Pound-force: the avoirdupois pound (0.45359237 kg exactly, 1959 agreement) under standard gravity.
+inline constexpr double kPoundForce = 0.45359237 * kStandardGravity;  // N
 
 }  // namespace seatsim

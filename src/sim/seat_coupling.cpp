@@ -13,9 +13,7 @@
 namespace seatsim {
 namespace {
 
-// While settling, the same drag on the stroke rate as on the occupant's segments (step.cpp,
-// kSettleDrag): a numerical device of the initial-position procedure, never applied after t = 0.
-constexpr double kSettleDrag = 20.0;  // 1/s
+// While settling, the stroke rate feels the same drag as the occupant's segments (kSettleDrag).
 
 Mat3 small_rotation(const Vec3& theta) {
   const double a = theta.norm();

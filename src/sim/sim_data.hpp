@@ -14,6 +14,12 @@
 
 namespace seatsim {
 
+// While settling, a drag on every segment's velocity relative to the resting aircraft (and on the
+// absorber's stroke rate) brings the occupant to rest in its seat: a numerical device of the
+// initial-position procedure, never applied after t = 0. Rate 20 1/s: a 50 ms time constant,
+// well below the settle time.
+inline constexpr double kSettleDrag = 20.0;  // 1/s
+
 struct SimData {
   // ---- evaluate_aircraft ------------------------------------------------------------------------
   AircraftState aircraft;

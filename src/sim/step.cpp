@@ -90,11 +90,6 @@ void compute_belt_forces(const Model& m, SimData& d) {
   compute_restraint_forces(m.restraint, d.restraint, d.restraint_input, d.restraint_forces);
 }
 
-// While settling, a drag on every segment's velocity relative to the resting aircraft brings the
-// occupant to rest in its seat: a numerical device of the initial-position procedure, never
-// applied after t = 0. Rate 20 1/s: a 50 ms time constant, well below the settle time.
-constexpr double kSettleDrag = 20.0;  // 1/s
-
 // 5. Sum the external loads Q on each segment.
 void apply_external_loads(const Model& m, SimData& d) {
   clear_external_wrenches(d.occupant);

@@ -10,31 +10,13 @@
 #include <regex>
 #include <string>
 
-namespace {
+#include "cli_helpers.hpp"
 
-const std::string kSeatsim = std::string(SEATSIM_BINARY_DIR) + "/seatsim";
-const std::filesystem::path kSource = SEATSIM_SOURCE_DIR;
+namespace cli_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace cli_test;
+namespace cli_test {
 
-struct Result {
-  int code;
-  std::string out;  // stdout and stderr together
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = kSeatsim + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
-}
-
-std::filesystem::path tmpdir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("seatsim_cli_" + name + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  return d;
-}
+using namespace cli_helpers;
 
 TEST(Cli, Version) {
   const Result r = run("--version");

@@ -11,18 +11,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace {
+#include "cli_helpers.hpp"
 
-const std::string kSeatsim = std::string(SEATSIM_BINARY_DIR) + "/seatsim";
+namespace compare_cli_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace compare_cli_test;
+namespace compare_cli_test {
 
-std::pair<int, std::string> run(const std::string& args) {
-  FILE* p = popen((kSeatsim + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
-}
+using namespace cli_helpers;
 
 TEST(CliCompare, WritesCompareJsonAndPrintsTheTable) {
   const auto d = std::filesystem::temp_directory_path() / ("seatsim_cli_compare" + std::to_string(::getpid()));
@@ -51,11 +46,11 @@ TEST(CliCompare, WritesCompareJsonAndPrintsTheTable) {
   // Bad input: exit 2, the message names what is wrong, nothing new written.
   std::filesystem::remove(d / "run" / "compare.json");
   const auto bad = run("compare " + (d / "run").string() + " " + (d / "test.csv").string() + " --cfc abc");
-  EXPECT_EQ(bad.first, 2);
-  EXPECT_NE(bad.second.find("--cfc 'abc'"), std::string::npos) << bad.second;
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("--cfc 'abc'"), std::string::npos) << bad.out;
   const auto nomap = run("compare " + (d / "run").string() + " " + (d / "test.csv").string() + " --map foo=bar");
-  EXPECT_EQ(nomap.first, 2);
-  EXPECT_NE(nomap.second.find("the run has no channel 'foo'"), std::string::npos) << nomap.second;
+  EXPECT_EQ(nomap.code, 2);
+  EXPECT_NE(nomap.out.find("the run has no channel 'foo'"), std::string::npos) << nomap.out;
   EXPECT_FALSE(std::filesystem::exists(d / "run" / "compare.json"));
   std::filesystem::remove_all(d);
 }

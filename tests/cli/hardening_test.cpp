@@ -16,37 +16,15 @@
 #include <string>
 #include <vector>
 
+#include "cli_helpers.hpp"
+
 extern char** environ;
 
-namespace {
+namespace hardening_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace hardening_test;
+namespace hardening_test {
 
-const std::string kSeatsim = std::string(SEATSIM_BINARY_DIR) + "/seatsim";
-const std::filesystem::path kSource = SEATSIM_SOURCE_DIR;
-
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  FILE* p = popen((kSeatsim + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
-}
-
-std::filesystem::path tmpdir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("seatsim_hard_" + name + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  return d;
-}
-
-std::string slurp(const std::filesystem::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using namespace cli_helpers;
 
 std::string expectation(const std::filesystem::path& f) {
   std::ifstream in(f);

@@ -15,39 +15,17 @@
 #include <string>
 #include <thread>
 
-namespace {
+#include "cli_helpers.hpp"
+
+namespace sweep_cli_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace sweep_cli_test;
+namespace sweep_cli_test {
 
 namespace fs = std::filesystem;
-const std::string kSeatsim = std::string(SEATSIM_BINARY_DIR) + "/seatsim";
+using namespace cli_helpers;
 const fs::path kData = fs::path(SEATSIM_SOURCE_DIR) / "tests/sweep/data";
 
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result sh(const std::string& cmd) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
-}
 Result sweep(const std::string& args) { return sh(kSeatsim + " sweep " + args); }
-
-fs::path tmpdir(const std::string& name) {
-  auto d = fs::temp_directory_path() / ("seatsim_sweep_" + name + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(SweepCli, SameSweepCsvForOneTwoThreadsAndThreeMpiRanks) {
   const auto spec = (kData / "short-lhs.yaml").string();

@@ -11,7 +11,9 @@
 #include "compare/read_signals.hpp"
 
 namespace seatsim {
-namespace {
+namespace compare_channels_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace compare_channels_test;
+namespace compare_channels_test {
 
 constexpr double g = 9.80665;
 

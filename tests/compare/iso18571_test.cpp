@@ -14,7 +14,9 @@
 #include "compare/iso18571.hpp"
 
 namespace seatsim {
-namespace {
+namespace iso18571_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace iso18571_test;
+namespace iso18571_test {
 
 constexpr double dt = 1e-4;
 

@@ -12,7 +12,9 @@
 #include "contact/cushion_defaults.hpp"
 
 namespace seatsim {
-namespace {
+namespace ball_drop_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace ball_drop_test;
+namespace ball_drop_test {
 
 struct DropResult {
   double peak_force = 0.0;        // N, largest committed normal force

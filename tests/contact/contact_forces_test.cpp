@@ -12,7 +12,9 @@
 #include "contact/inflatable_restraint.hpp"
 
 namespace seatsim {
-namespace {
+namespace contact_forces_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace contact_forces_test;
+namespace contact_forces_test {
 
 // Linear k = 1e5 N/m (collinear points), elastic up to 20 mm.
 constexpr ForceDeflectionCurve kLinear{{0.01, 0.02, 0.03}, {1000.0, 2000.0, 3000.0}, 0.0};

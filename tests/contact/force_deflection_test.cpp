@@ -7,7 +7,9 @@
 #include <stdexcept>
 
 namespace seatsim {
-namespace {
+namespace force_deflection_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace force_deflection_test;
+namespace force_deflection_test {
 
 // data.md §5.2 default bottom cushion: convex (slopes 20, 25, 586.7 kN/m).
 ForceDeflectionCurve convex_cushion() { return {{0.010, 0.050, 0.065}, {200.0, 1200.0, 10000.0}, 0.0}; }

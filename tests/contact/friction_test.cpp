@@ -10,7 +10,9 @@
 #include "contact/contact_forces.hpp"
 
 namespace seatsim {
-namespace {
+namespace friction_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace friction_test;
+namespace friction_test {
 
 struct Slope {
   ContactModel model;

@@ -9,7 +9,9 @@
 #include <random>
 
 namespace seatsim {
-namespace {
+namespace surface_plane_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace surface_plane_test;
+namespace surface_plane_test {
 
 Mat3 random_rotation(std::mt19937& rng) {
   std::normal_distribution<double> g(0.0, 1.0);

@@ -9,7 +9,9 @@
 #include "crash/pulse.hpp"
 
 namespace seatsim {
-namespace {
+namespace pulse_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace pulse_test;
+namespace pulse_test {
 
 constexpr double g = kStandardGravity;
 

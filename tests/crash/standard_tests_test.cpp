@@ -14,7 +14,9 @@
 #include "math/rotation.hpp"
 
 namespace seatsim {
-namespace {
+namespace standard_tests_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace standard_tests_test;
+namespace standard_tests_test {
 
 constexpr double g = 9.80665, ft = 0.3048, deg = kPi / 180;
 

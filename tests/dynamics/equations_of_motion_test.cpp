@@ -16,7 +16,9 @@
 #include "test_model.hpp"
 
 namespace seatsim {
-namespace {
+namespace equations_of_motion_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace equations_of_motion_test;
+namespace equations_of_motion_test {
 
 using testing::make_random_model;
 using testing::set_random_state;
@@ -359,7 +361,7 @@ TEST(PositionDerivative, MatchesExponentialMapIncrement) {
 }  // namespace seatsim
 
 namespace seatsim {
-namespace {
+namespace equations_of_motion_test {
 
 TEST(TreeCholesky, SolvesLikeDenseCholeskyOnTheMassMatrix) {
   // Second method: Eigen's dense LLT on the same A.

@@ -11,7 +11,9 @@
 #include "test_model.hpp"
 
 namespace seatsim {
-namespace {
+namespace joint_resistance_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace joint_resistance_test;
+namespace joint_resistance_test {
 
 JointResistance spring_only() {
   JointResistance j;
@@ -113,7 +115,7 @@ TEST(JointResistance, StopSpringIsConservativeAlongAPath) {
 }  // namespace seatsim
 
 namespace seatsim {
-namespace {
+namespace joint_resistance_test {
 
 // Potential of the per-axis (lumbar) stop, from its definition: the excess along the ray
 // e = |phi| (1 - 1/s), s = |D^-1 phi|, V = integral of the stop moment over the excess (Simpson).

@@ -6,7 +6,9 @@
 #include "math/rotation.hpp"
 
 namespace seatsim {
-namespace {
+namespace rotation_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace rotation_test;
+namespace rotation_test {
 
 TEST(EulerAngles, MatrixIsYawThenPitchThenRollAboutMovingAxes) {
   // Fig. 2: psi about Z, theta about y', phi about x'' -> R = Rz Ry Rx. Check against rotating

@@ -6,7 +6,9 @@
 #include <string>
 
 namespace seatsim {
-namespace {
+namespace certification_limits_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace certification_limits_test;
+namespace certification_limits_test {
 
 // criteria.md §4.3 gives the SI equivalents: 7,784 N, 8,896 N, 6,672 N, 10,008 N (independent
 // of the exact lbf used here).

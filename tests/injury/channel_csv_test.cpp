@@ -11,7 +11,9 @@
 #include "math/types.hpp"
 
 namespace seatsim {
-namespace {
+namespace channel_csv_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace channel_csv_test;
+namespace channel_csv_test {
 
 std::string rows_10khz(const std::string& header, int n,
                        const std::function<std::string(int)>& row) {

@@ -15,7 +15,9 @@
 #include "pulses.hpp"
 
 namespace seatsim {
-namespace {
+namespace compute_injury_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace compute_injury_test;
+namespace compute_injury_test {
 
 constexpr double kG = kStandardGravity;
 

@@ -9,7 +9,9 @@
 #include "pulses.hpp"
 
 namespace seatsim {
-namespace {
+namespace dynamic_response_index_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace dynamic_response_index_test;
+namespace dynamic_response_index_test {
 
 constexpr double kDt = 5e-5;
 constexpr double kG = kStandardGravity;

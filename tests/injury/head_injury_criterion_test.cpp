@@ -10,7 +10,9 @@
 #include "pulses.hpp"
 
 namespace seatsim {
-namespace {
+namespace head_injury_criterion_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace head_injury_criterion_test;
+namespace head_injury_criterion_test {
 
 constexpr double kDt = 5e-5;  // 20 kHz criteria rate
 

@@ -10,7 +10,9 @@
 #include "pulses.hpp"
 
 namespace seatsim {
-namespace {
+namespace j211_filter_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace j211_filter_test;
+namespace j211_filter_test {
 
 // criteria.md §6.2 filter oracles [C] (T = 1e-4 s and 2e-5 s).
 TEST(J211Filter, CoefficientsEqualCriteriaOracles) {

@@ -6,7 +6,9 @@
 #include <vector>
 
 namespace seatsim {
-namespace {
+namespace neck_injury_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace neck_injury_test;
+namespace neck_injury_test {
 
 // Fz = +3403 N, M_OCy = +155 N m -> NTF = 3403/6806 + 155/310 = 1.000; Fz = -3080 N,
 // M_OCy = -67.5 N m -> NCE = 3080/6160 + 67.5/135 = 1.000; other cases 0 (criteria.md §9 [C]).

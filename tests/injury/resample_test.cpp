@@ -7,7 +7,9 @@
 #include <vector>
 
 namespace seatsim {
-namespace {
+namespace resample_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace resample_test;
+namespace resample_test {
 
 // A piecewise-linear signal is reproduced exactly by linear interpolation (any grid), and the
 // grid spans the record with the 20 kHz period.

@@ -10,7 +10,9 @@
 #include "pulses.hpp"
 
 namespace seatsim {
-namespace {
+namespace severity_index_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace severity_index_test;
+namespace severity_index_test {
 
 // SI = \int a^2.5 dt: rectangle A^2.5 T; half-sine Gamma(1.75)/(sqrt(pi) Gamma(2.25)) A^2.5 T =
 // 0.457656 A^2.5 T; haversine 16/(15 pi) A^2.5 T; triangle A^2.5 T / 3.5 (criteria.md §2 [C]).

@@ -10,7 +10,9 @@
 #include "integrate/adams_moulton.hpp"
 
 namespace seatsim {
-namespace {
+namespace adams_weights_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace adams_weights_test;
+namespace adams_weights_test {
 
 TEST(AdamsWeights, ConstantStepGivesClassicalCoefficients) {
   const double h = 0.01;

@@ -10,7 +10,9 @@
 #include "test_systems.hpp"
 
 namespace seatsim::test {
-namespace {
+namespace allocation_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace allocation_test;
+namespace allocation_test {
 
 // Three independent harmonic oscillators in a run-time-sized state (x_i, v_i pairs).
 struct DynamicOscillators {

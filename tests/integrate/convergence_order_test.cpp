@@ -12,7 +12,9 @@
 #include "test_systems.hpp"
 
 namespace seatsim::test {
-namespace {
+namespace convergence_order_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace convergence_order_test;
+namespace convergence_order_test {
 
 IntegratorSettings fixed_settings(IntegrationMethod method, double h) {
   IntegratorSettings s;

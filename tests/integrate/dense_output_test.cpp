@@ -12,7 +12,9 @@
 #include "test_systems.hpp"
 
 namespace seatsim::test {
-namespace {
+namespace dense_output_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace dense_output_test;
+namespace dense_output_test {
 
 template <class System>
 double max_dense_error(System system, IntegrationMethod method, double h, double t_end) {

@@ -11,7 +11,9 @@
 #include "integrate/dormand_prince.hpp"
 
 namespace seatsim {
-namespace {
+namespace dormand_prince_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace dormand_prince_test;
+namespace dormand_prince_test {
 
 using T = DormandPrinceTableau;
 using Vec7 = std::array<double, 7>;

@@ -11,7 +11,9 @@
 #include "test_systems.hpp"
 
 namespace seatsim::test {
-namespace {
+namespace driver_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace driver_test;
+namespace driver_test {
 
 constexpr IntegrationMethod kMethods[] = {IntegrationMethod::adams_moulton, IntegrationMethod::dormand_prince,
                                           IntegrationMethod::runge_kutta4};

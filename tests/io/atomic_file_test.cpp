@@ -8,7 +8,9 @@
 #include "io/channels.hpp"
 
 namespace seatsim {
-namespace {
+namespace atomic_file_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace atomic_file_test;
+namespace atomic_file_test {
 
 std::filesystem::path fresh_dir(const char* name) {
   auto d = std::filesystem::temp_directory_path() / (std::string("seatsim_") + name + std::to_string(::getpid()));

@@ -8,7 +8,9 @@
 #include "io/schema.hpp"
 
 namespace seatsim {
-namespace {
+namespace case_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace case_test;
+namespace case_test {
 
 std::string error_of(const std::string& yaml) {
   try {

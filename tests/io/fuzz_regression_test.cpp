@@ -11,7 +11,9 @@
 #include "../fuzz/load_case_input.hpp"
 
 namespace seatsim {
-namespace {
+namespace fuzz_regression_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace fuzz_regression_test;
+namespace fuzz_regression_test {
 
 const std::filesystem::path kFuzz = std::filesystem::path(SEATSIM_SOURCE_DIR) / "tests/fuzz";
 

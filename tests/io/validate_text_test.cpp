@@ -7,7 +7,9 @@
 #include "io/validate_text.hpp"
 
 namespace seatsim {
-namespace {
+namespace validate_text_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace validate_text_test;
+namespace validate_text_test {
 
 TEST(Utf8, WellFormedTextPasses) {
   EXPECT_FALSE(first_invalid_utf8("name: plain ascii\n"));

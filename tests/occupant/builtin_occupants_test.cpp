@@ -11,7 +11,9 @@
 #include "occupant/builtin_occupants.hpp"
 
 namespace seatsim {
-namespace {
+namespace builtin_occupants_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace builtin_occupants_test;
+namespace builtin_occupants_test {
 
 constexpr double kPound = 0.45359237;
 

@@ -19,7 +19,9 @@
 #include "sim/run.hpp"
 
 namespace seatsim {
-namespace {
+namespace reference_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace reference_test;
+namespace reference_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;

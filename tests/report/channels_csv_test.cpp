@@ -10,7 +10,9 @@
 #include "report/report_error.hpp"
 
 namespace seatsim {
-namespace {
+namespace channels_csv_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace channels_csv_test;
+namespace channels_csv_test {
 
 // gtest only (no gmock): a substring check that prints both strings when it fails.
 ::testing::AssertionResult Contains(const std::string& text, const std::string& part) {

@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 namespace seatsim {
-namespace {
+namespace joint_rotation_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace joint_rotation_test;
+namespace joint_rotation_test {
 
 void push_quaternion(ChannelColumns& ch, const std::string& seg, const std::vector<Eigen::Quaterniond>& q) {
   const char* parts[4] = {"_qw_1", "_qx_1", "_qy_1", "_qz_1"};

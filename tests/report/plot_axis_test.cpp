@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 namespace seatsim {
-namespace {
+namespace plot_axis_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace plot_axis_test;
+namespace plot_axis_test {
 
 bool is_125(double step) {
   const double m = step / std::pow(10.0, std::floor(std::log10(step) + 1e-12));

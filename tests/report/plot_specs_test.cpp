@@ -11,7 +11,9 @@
 #include "report/write_report.hpp"
 
 namespace seatsim {
-namespace {
+namespace plot_specs_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace plot_specs_test;
+namespace plot_specs_test {
 
 namespace fs = std::filesystem;
 const fs::path kFixture = fs::path(SEATSIM_SOURCE_DIR) / "tests/report/fixtures/sled_run";

@@ -21,7 +21,9 @@
 #include "report/report_error.hpp"
 
 namespace seatsim {
-namespace {
+namespace png_plots_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace png_plots_test;
+namespace png_plots_test {
 
 namespace fs = std::filesystem;
 const fs::path kFixture = fs::path(SEATSIM_SOURCE_DIR) / "tests/report/fixtures/sled_run";

@@ -12,7 +12,9 @@
 #include "report/report_bundle.hpp"
 
 namespace seatsim {
-namespace {
+namespace report_html_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace report_html_test;
+namespace report_html_test {
 
 // A decoder written from RFC 4648 §4 independently of the encoder under test.
 std::string decode_base64(const std::string& s) {

@@ -20,7 +20,9 @@
 #include "report/report_html.hpp"
 
 namespace seatsim {
-namespace {
+namespace write_report_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace write_report_test;
+namespace write_report_test {
 
 namespace fs = std::filesystem;
 // gtest only (no gmock): a substring check that prints both strings when it fails.

@@ -10,7 +10,9 @@
 #include "test_support.hpp"
 
 namespace seatsim {
-namespace {
+namespace belt_wrap_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace belt_wrap_test;
+namespace belt_wrap_test {
 
 BeltEllipsoid sphere(double r) {
   BeltEllipsoid e;
@@ -213,7 +215,7 @@ TEST(BeltWrap, ArcLengthQuadratureMatchesFineSum) {
 }  // namespace seatsim
 
 namespace seatsim {
-namespace {
+namespace belt_wrap_test {
 
 // A lap belt sliding down the front of an ellipsoid stops on its floor: the application point's
 // height is then exactly the floor, and without the floor it would have gone lower (the

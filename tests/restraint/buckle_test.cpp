@@ -7,7 +7,9 @@
 #include "test_support.hpp"
 
 namespace seatsim {
-namespace {
+namespace buckle_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace buckle_test;
+namespace buckle_test {
 
 // Lap + diagonal with the torso ellipsoids far away: three straight sections meeting at B.
 RestraintModel three_springs(const std::array<double, 3>& k, const std::array<double, 3>& free_length) {

@@ -6,7 +6,9 @@
 #include "test_support.hpp"
 
 namespace seatsim {
-namespace {
+namespace restraint_system_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace restraint_system_test;
+namespace restraint_system_test {
 
 // Lap belt only, pelvis ellipsoid of data.md §4 [D] (120 x 185 x 110 mm), buckle stuck on the
 // pelvis front by friction so the test places the belt where it wants it.

@@ -7,7 +7,9 @@
 #include "test_support.hpp"
 
 namespace seatsim {
-namespace {
+namespace webbing_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace webbing_test;
+namespace webbing_test {
 
 // Polyester webbing of data.md §5.1 [D]: EA ~ 139 kN (8 % at 11.1 kN) on a 1 m section,
 // with a stiffening third point (shape only; a test input, not a default).

@@ -7,7 +7,9 @@
 #include "seat/energy_absorber.hpp"
 
 namespace seatsim {
-namespace {
+namespace energy_absorber_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace energy_absorber_test;
+namespace energy_absorber_test {
 
 struct DropResult {
   double max_stroke = 0.0, peak_force = 0.0, rebound_speed = 0.0;

@@ -9,7 +9,9 @@
 #include "seat_test_models.hpp"
 
 namespace seatsim {
-namespace {
+namespace frame_element_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace frame_element_test;
+namespace frame_element_test {
 
 using test::add_member;
 using test::add_node;

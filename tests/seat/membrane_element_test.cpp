@@ -13,7 +13,9 @@
 #include "seat_test_models.hpp"
 
 namespace seatsim {
-namespace {
+namespace membrane_element_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace membrane_element_test;
+namespace membrane_element_test {
 
 // A distorted mesh of a unit square (4 boundary corners, 4 mid-edge nodes, 2 interior nodes at
 // irregular places), lying in a tilted plane of 3D space so the element frames are not global.

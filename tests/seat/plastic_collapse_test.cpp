@@ -11,7 +11,9 @@
 #include "seat_test_models.hpp"
 
 namespace seatsim {
-namespace {
+namespace plastic_collapse_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace plastic_collapse_test;
+namespace plastic_collapse_test {
 
 using test::add_member;
 using test::add_node;

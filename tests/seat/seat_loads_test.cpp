@@ -5,7 +5,9 @@
 #include "seat_test_models.hpp"
 
 namespace seatsim {
-namespace {
+namespace seat_loads_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace seat_loads_test;
+namespace seat_loads_test {
 
 // A 5 x 5 grid of pan nodes at spacing h, and two back members of three nodes each.
 SeatModel pan_grid(double h) {

@@ -7,7 +7,9 @@
 #include "seat/section.hpp"
 
 namespace seatsim {
-namespace {
+namespace section_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace section_test;
+namespace section_test {
 
 // Midpoint-rule integration over an annulus in polar coordinates: A, ∫z² dA, ∫|z| dA.
 void integrate_annulus(double ro, double ri, double& area, double& izz, double& first_abs) {

@@ -9,7 +9,9 @@
 #include "seat/static_strength.hpp"
 
 namespace seatsim {
-namespace {
+namespace static_strength_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace static_strength_test;
+namespace static_strength_test {
 
 // Σ reactions + Σ applied loads (forces, and moments about the origin) relative to the load size.
 void expect_equilibrium(const SeatModel& m, const Eigen::VectorXd& applied, const std::vector<FloorReaction>& reactions,

@@ -19,7 +19,9 @@
 #include "sim/run.hpp"
 
 namespace seatsim {
-namespace {
+namespace belted_sled_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace belted_sled_test;
+namespace belted_sled_test {
 
 double at(const ChannelTable& t, const std::string& name, std::size_t row) {
   const int c = t.column(name);
@@ -59,7 +61,7 @@ TEST(BeltedSled, LapAndShoulderBeltsHoldTheOccupantThroughThePulse) {
 }  // namespace seatsim
 
 namespace seatsim {
-namespace {
+namespace belted_sled_test {
 
 // Submarining (issue 5). Independent answer: the lap belt's application point tracked in pelvis
 // axes (the channel), not the flag.
@@ -88,7 +90,7 @@ TEST(Submarining, UprightCaseKeepsTheLapBeltBelowTheAsisInThePulse) {
 }  // namespace seatsim
 
 namespace seatsim {
-namespace {
+namespace belted_sled_test {
 
 // Inertia reel on the shoulder strap (restraint.reel): before it locks the strap is held at the
 // retraction force (the reel pays out freely); it locks in the pulse; afterwards it pays out only

@@ -9,7 +9,9 @@
 #include "sim/run.hpp"
 
 namespace seatsim {
-namespace {
+namespace cabin_strike_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace cabin_strike_test;
+namespace cabin_strike_test {
 
 const char* kCase = R"(
 name: strike
@@ -63,7 +65,7 @@ TEST(CabinStrike, OccupantStartingInsideAPlaneIsABadCase) {
 }  // namespace seatsim
 
 namespace seatsim {
-namespace {
+namespace cabin_strike_test {
 
 // injury.si_until (the paper reported SI at 0.15 s): the Gadd integral of a non-negative signal
 // can only grow with its upper limit, and stops at the given time.

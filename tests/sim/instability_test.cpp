@@ -12,7 +12,9 @@
 #include "sim/run.hpp"
 
 namespace seatsim {
-namespace {
+namespace instability_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace instability_test;
+namespace instability_test {
 
 const char* kCase = R"(
 name: watch

@@ -10,7 +10,9 @@
 #include "sim/run.hpp"
 
 namespace seatsim {
-namespace {
+namespace integrator_agreement_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace integrator_agreement_test;
+namespace integrator_agreement_test {
 
 std::string case_text(const char* integrator) {
   return std::string(R"(

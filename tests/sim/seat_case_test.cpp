@@ -9,7 +9,9 @@
 #include "sim/compile_case.hpp"
 
 namespace seatsim {
-namespace {
+namespace seat_case_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace seat_case_test;
+namespace seat_case_test {
 
 Model example() { return compile_model(load_case(std::string(SEATSIM_SOURCE_DIR) + "/cases/fe-seat-example.yaml")); }
 

@@ -19,7 +19,9 @@
 #include "sim/run.hpp"
 
 namespace seatsim {
-namespace {
+namespace seat_coupling_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace seat_coupling_test;
+namespace seat_coupling_test {
 
 std::vector<double> column(const ChannelTable& t, const std::string& name) {
   const int c = t.column(name);
@@ -151,7 +153,7 @@ TEST(LoadIncrementCoupling, ConvergesToCouplingEveryStep) {
 }  // namespace seatsim
 
 namespace seatsim {
-namespace {
+namespace seat_coupling_test {
 
 // The example seat at rest under gravity (no pulse, no belts, frictionless vertical back): the
 // floor carries what the occupant puts on the pan, and with an absorber on the FE seat also the
@@ -218,7 +220,7 @@ TEST(FiniteElementSeat, FloorCarriesTheRestingOccupantsPanLoad) {
 }  // namespace seatsim
 
 namespace seatsim {
-namespace {
+namespace seat_coupling_test {
 
 // The example seat with 3/4 in x 0.049 in tubes under the same sled pulse: the lap-belt loads on
 // the rear pan corners far exceed the tubes' fully plastic moment (σy Z = 241 MPa x 0.36 cm³ =

@@ -8,7 +8,9 @@
 #include "sim/run.hpp"
 
 namespace seatsim {
-namespace {
+namespace settle_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace settle_test;
+namespace settle_test {
 
 const char* kCase = R"(
 name: settle

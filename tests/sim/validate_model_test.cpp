@@ -9,7 +9,9 @@
 #include "sim/validate_model.hpp"
 
 namespace seatsim {
-namespace {
+namespace validate_model_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace validate_model_test;
+namespace validate_model_test {
 
 const char* kBelted = R"(
 name: belted

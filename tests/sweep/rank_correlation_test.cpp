@@ -6,7 +6,9 @@
 #include "sweep/rank_correlation.hpp"
 
 namespace seatsim {
-namespace {
+namespace rank_correlation_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace rank_correlation_test;
+namespace rank_correlation_test {
 
 TEST(RankCorrelation, TiesShareTheirAverageRank) {
   EXPECT_EQ(average_ranks({10, 20, 20, 30}), (std::vector<double>{1, 2.5, 2.5, 4}));

@@ -8,7 +8,9 @@
 #include "sweep/sampling.hpp"
 
 namespace seatsim {
-namespace {
+namespace sampling_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace sampling_test;
+namespace sampling_test {
 
 // Vigna's reference splitmix64.c: state += 0x9e3779b97f4a7c15 before each output, so the k-th
 // output (k = 0, 1, ...) of a generator seeded with s is splitmix64(s + k * gamma).

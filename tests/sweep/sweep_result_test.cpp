@@ -6,7 +6,9 @@
 #include "sweep/sweep_result.hpp"
 
 namespace seatsim {
-namespace {
+namespace sweep_result_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace sweep_result_test;
+namespace sweep_result_test {
 
 const std::filesystem::path kCases = std::filesystem::path(SEATSIM_SOURCE_DIR) / "cases";
 

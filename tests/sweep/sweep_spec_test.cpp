@@ -8,7 +8,9 @@
 #include "sweep/sweep_spec.hpp"
 
 namespace seatsim {
-namespace {
+namespace sweep_spec_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace sweep_spec_test;
+namespace sweep_spec_test {
 
 const std::filesystem::path kCases = std::filesystem::path(SEATSIM_SOURCE_DIR) / "cases";
 

@@ -7,7 +7,9 @@
 #include "sweep/sweep_table.hpp"
 
 namespace seatsim {
-namespace {
+namespace sweep_table_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace sweep_table_test;
+namespace sweep_table_test {
 
 TEST(SweepTable, FlattensEveryScalar) {
   const auto j = nlohmann::ordered_json::parse(R"({"a": {"b": 1.5, "c": [1, {"d": "x"}]}, "e": null, "f": true, "g": {}})");

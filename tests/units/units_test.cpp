@@ -5,7 +5,9 @@
 #include "units/units.hpp"
 
 namespace seatsim {
-namespace {
+namespace units_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace units_test;
+namespace units_test {
 
 TEST(Units, BriefExamplesConvertToSI) {
   EXPECT_DOUBLE_EQ(parse_si("13.4 m/s", dim::kVelocity), 13.4);
