@@ -12,7 +12,12 @@ description: >-
   14 CFR 25.562 test 2 row-to-row: Hybrid II 50th, rigid seat, lap belt, padded seat back
   ahead at 31 in pitch, ideal 16 g / 44 ft/s triangle, 10 deg yaw to the right.
 simulation:
-  duration: 0.25 s         # the ideal pulse lasts 2 dV / G = 0.171 s; 80 ms more for the rebound
+  # The head strike is over by about 0.17 s (it starts at 0.12 s). The run stops at 0.18 s: later,
+  # in the rebound, a foot that has swung forward under the seat ahead rises into the bounded
+  # seat-back plane from below its lower edge, 0.3 m deep at once, and the run goes unstable (a
+  # bounded plane is a half-space over its rectangle; README "Known limits"). Nothing after
+  # 0.18 s bears on the strike.
+  duration: 0.18 s
   output_interval: 0.5 ms
   # Dormand-Prince as cami-sled (Adams-Moulton stops with a step underflow when the shoulder
   # belt slides, README "Known limits").
@@ -86,7 +91,12 @@ cabin:
       # from the AC 20-146 App. 1 row-to-bulkhead strike (criteria.md 1.2 [V]: mean 61 g over
       # 24 ms): a 4.5 kg head stopped from about 10 m/s at 61 g needs about v^2 / (2 a) = 85 mm
       # at about 61 g x 4.5 kg = 2.7 kN; hence soft to 20 mm, 3 kN at 80 mm, bottoming at
-      # 100 mm. An engineering estimate, no measured seat-back curve was available.
+      # 100 mm. An engineering estimate, no measured seat-back curve was available. Note: its
+      # mean force to 80 mm is only 1.6 kN and its capacity to 100 mm 310 J, while the head
+      # arrives at about 10.6 m/s with 243 J of its own and the torso pushes through the neck
+      # (about 355 J absorbed): it bottoms, and HIC is far above 1000. That is what a rigid
+      # padded back of this kind does; a real seat back breaks over (not modelled).
+      # docs/validation.md, test HeadStrikeEnergy.
       force_deflection: {units: [mm, N], points: [[20, 1000], [80, 3000], [100, 15000]]}
       friction: 0.3        # assumption: dummy head skin on seat-back fabric
 injury:

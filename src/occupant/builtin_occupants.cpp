@@ -244,6 +244,28 @@ void derive_joint_resistance(OccupantModel& m, JointKind kind) {
     r.stop_damping = 2.0 * 0.5 * std::sqrt(r.stop_stiffness * iy);
     r.friction_torque = kind == JointKind::kDummy ? t1g : 0.0;
     r.friction_rate = 0.2;
+    // Dummy neck (both neck joints): the Part 572 B neck is a rubber column with no articulation
+    // (data.md 3.1), so it resists elastically over its range instead of swinging free to a
+    // stop. The stop law is used with its limit 5 deg from the reference position and its C1
+    // onset over the rest of the former range: M = M_lim ((angle - 5 deg) / 33 deg)^2, then linear
+    // at the same slope. M_lim from the 572.7 qualification [V] (data.md 1.5): the neck arrests its
+    // head within 68 +- 5 deg with at most 26 g at the head, so at the end of the range the moment
+    // is the one that gives 26 g at the subtree CoM, M_lim = I_joint 26 g / d [D]. The 5 deg free
+    // band [D]: the example postures put each neck joint up to 6 deg from the reference, where the
+    // constant (1 g) moment holds the posed head; a spring from 0 deg made it creep against the
+    // regularised friction all run long. (With the whole range free the head reached the stop at
+    // ~33 rad/s in the test-1 cases and peaked at 145-290 g, docs/validation.md.)
+    const bool neck = j == index(Joint::kLowerNeck) || j == index(Joint::kUpperNeck);
+    if (kind == JointKind::kDummy && neck) {
+      const double range = limits[j].upper;
+      const double m_lim = iy * 26.0 * kStandardGravity / dist;
+      constexpr double kFree = 5.0 * kDeg;
+      r.lower_limit = -kFree;
+      r.upper_limit = kFree;
+      r.stop_onset = range - kFree;
+      r.stop_stiffness = 2.0 * m_lim / (range - kFree);
+      r.stop_damping = 2.0 * 0.5 * std::sqrt(r.stop_stiffness * iy);
+    }
   }
   // Lumbar: the trunk's clinical ranges per axis, data.md §3.1 [R]: flexion 80, extension 30,
   // lateral bend 35, axial rotation 45 deg (x roll = lateral bend, y pitch = flexion(+) /
@@ -290,6 +312,12 @@ OccupantModel make_occupant(OccupantKind kind, JointKind joints) {
                              "dummy constant joint moment = distal mass x g x CoM distance in the reference "
                              "position (the Part 572 '1 g' limb setting, data.md §1.5 [V] rule, §3.2 [D]); the "
                              "same rule for the lumbar and neck rubber columns [D]; tanh over 0.2 rad/s"});
+    m.assumptions.push_back({"joint.dummy.neck",
+                             "dummy neck joints resist elastically over their range (rubber column): free within 5 deg "
+                             "of the reference (the posed head held by the constant moment), then M_lim ((angle - 5 "
+                             "deg) / 33 deg)^2 and linear at the same slope beyond 38 deg; M_lim = the moment giving 26 g "
+                             "at the distal CoM (I_joint 26 g / d: 572.7 pendulum test, at most 26 g at the head, "
+                             "data.md 1.5 [V]; [D]); stop dashpot 50 % of critical on that spring"});
   } else {
     m.assumptions.push_back({"occupant.human.mass",
                              "body mass 73.0 kg [R] with de Leva (1996) mass fractions [V]; neck 1.5 % split "
