@@ -25,6 +25,26 @@ void print_initial_position(const nlohmann::ordered_json& j) {
     fmt::print("#   residual pelvis speed after settling {:.3g} m/s\n", j["settling"]["residual_speed_m_s"].get<double>());
 }
 
+// The occupant the run uses, after scaling and the case's overrides (model.json segments / joints).
+void print_occupant(const Model& m) {
+  fmt::print("# Occupant after scaling and overrides ({}, total mass {:.3f} kg; model.json segments, joints):\n",
+             m.occupant.name, total_mass(m.occupant));
+  for (int s = 0; s < kNumSegments; ++s) {
+    const SegmentProperties& p = m.occupant.segments[static_cast<std::size_t>(s)];
+    fmt::print("#   {:<12} mass {:8.4f} kg  inertia [{:.5f}, {:.5f}, {:.5f}] kg m^2\n",
+               kSegmentLayout[static_cast<std::size_t>(s)].name, p.mass, p.inertia.x(), p.inertia.y(), p.inertia.z());
+  }
+  bool header = false;
+  for (const Assumption& a : m.assumptions) {
+    if (a.key.rfind("occupant.segments.", 0) != 0 && a.key.rfind("occupant.joints_override.", 0) != 0 &&
+        a.key.rfind("occupant.surfaces.", 0) != 0)
+      continue;
+    if (!header) fmt::print("# Overridden built-in properties:\n");
+    header = true;
+    fmt::print("#   {} = {}\n", a.key, a.value);
+  }
+}
+
 }  // namespace
 
 void add_show_command(CLI::App& app) {
@@ -38,6 +58,7 @@ void add_show_command(CLI::App& app) {
       const Case c = load_case(case_file);
       const Model m = compile_model(c);  // the checks across keys, so `show` rejects what `run` would
       fmt::print("{}", expanded_yaml(c));
+      print_occupant(m);
       if (!no_settle) print_initial_position(find_initial_position(m));
     } catch (const CaseError& e) {
       fmt::print(stderr, "{}\n", e.what());

@@ -4,6 +4,9 @@
 
 #include <sstream>
 
+#include "dynamics/occupant_model.hpp"
+#include "occupant/builtin_occupants.hpp"
+
 namespace seatsim {
 namespace {
 
@@ -237,6 +240,90 @@ Field cushion(std::string key, std::string doc, std::string curve, std::string r
                  });
 }
 
+// ---- occupant overrides (issue 3): one section per segment, joint and surface name, each with
+// the same optional keys and no defaults (absent = the built-in value after scaling). Names are
+// those of the outputs (channels.csv segment names, docs/dynamics.md joint names); an unknown name
+// is an unknown key, and the parser's message lists the valid ones.
+Field named_sections(std::string key, std::string doc, std::string placeholder,
+                     const std::vector<std::string_view>& names, const std::vector<Field>& fields) {
+  std::vector<Field> items;
+  for (std::string_view n : names) items.push_back(section(std::string(n), "", fields));
+  Field f = section(std::move(key), fmt::format("{} Names: {}.", doc, fmt::join(names, ", ")), std::move(items));
+  f.name_placeholder = std::move(placeholder);
+  return f;
+}
+
+Field occupant_segment_overrides() {
+  std::vector<std::string_view> names;
+  for (const SegmentLayout& l : kSegmentLayout) names.push_back(l.name);
+  return named_sections(
+      "segments",
+      "Per-segment overrides, applied after scaling (docs/occupants.md §7); joint resistance is then "
+      "re-derived from the new body unless occupant.joints_override gives it.",
+      "<segment>", names,
+      {
+          positive(quantity("mass", dim::kMass, std::nullopt, "Segment mass.")),
+          vector3("inertia", dim::kInertia, std::nullopt,
+                  "Principal moments of inertia about the mass centre along the segment axes [Ixx, Iyy, Izz] "
+                  "(each > 0, triangle inequality)."),
+          vector3("mass_center_shift", dim::kLength, std::nullopt,
+                  "Moves the mass centre by this vector in segment axes; joint centres and contact surfaces "
+                  "stay where they are on the segment."),
+      });
+}
+
+Field occupant_joint_overrides() {
+  std::vector<std::string_view> names(kJointNames.begin(), kJointNames.end());
+  const double pi = 3.141592653589793;
+  return named_sections(
+      "joints_override",
+      "Per-joint overrides (joint centres and the joint resistance of the paper's R), applied after scaling "
+      "and after any re-derivation.",
+      "<joint>", names,
+      {
+          vector3("center_in_parent", dim::kLength, std::nullopt, "Joint centre from the parent segment's mass centre, parent axes."),
+          vector3("center_in_child", dim::kLength, std::nullopt, "Joint centre from the child segment's mass centre, child axes."),
+          bounded(quantity("lower_limit", dim::kAngle, std::nullopt,
+                           "Hinge joints (lower_neck, elbows, knees): lower limit angle from the reference position."),
+                  -pi, pi),
+          bounded(quantity("upper_limit", dim::kAngle, std::nullopt,
+                           "Hinge: upper limit angle. Ball joint: the cone angle of the relative rotation."),
+                  -pi, pi),
+          vector3("limit_positive", dim::kAngle, std::nullopt,
+                  "Ball joints: per-axis limits of the rotation-vector components for positive values (x lateral "
+                  "bend / roll, y flexion, z axial rotation); with limit_negative, replaces the cone."),
+          vector3("limit_negative", dim::kAngle, std::nullopt, "Ball joints: per-axis limits for negative values."),
+          bounded(quantity("stop_stiffness", dim::kRotationalStiffness, std::nullopt, "Stiffness beyond the limit."),
+                  0.0, {}),
+          positive(quantity("stop_onset", dim::kAngle, std::nullopt, "Width of the quadratic onset of the stop.")),
+          bounded(quantity("stop_damping", dim::kRotationalDamping, std::nullopt, "Dashpot of the stop (while in it)."),
+                  0.0, {}),
+          bounded(quantity("damping", dim::kRotationalDamping, std::nullopt, "Viscous damping on the joint rate."),
+                  0.0, {}),
+          bounded(quantity("friction_torque", dim::kMoment, std::nullopt,
+                           "Constant resisting moment in the normal range (dummy joint-tightening torque; 0 for "
+                           "human joints)."),
+                  0.0, {}),
+          positive(quantity("friction_rate", dim::kAngularVelocity, std::nullopt,
+                            "Joint rate over which the constant moment is regularised (tanh).")),
+      });
+}
+
+Field occupant_surface_overrides() {
+  std::vector<std::string_view> names(kBuiltinSurfaceNames.begin(), kBuiltinSurfaceNames.end());
+  return named_sections(
+      "surfaces",
+      "Contact surface overrides (docs/occupants.md §3), applied after scaling and after any mass-centre "
+      "shift; give only the keys of the surface's shape.",
+      "<surface>", names,
+      {
+          vector3("semi_axes", dim::kLength, std::nullopt, "Ellipsoids: semi-axes along the surface axes."),
+          positive(quantity("radius", dim::kLength, std::nullopt, "Spheres and the neck cylinder: radius.")),
+          positive(quantity("half_length", dim::kLength, std::nullopt, "The neck cylinder: half length.")),
+          vector3("offset", dim::kLength, std::nullopt, "Centre from the segment's mass centre, segment axes."),
+      });
+}
+
 Field occupant_section() {
   return section(
       "occupant", "Occupant description (category 7).",
@@ -268,6 +355,9 @@ Field occupant_section() {
           choice("force_application", {"contact_point", "mass_center"}, "contact_point",
                  "Where cushion forces act: at the contact point (moments included) or, as the paper did, at "
                  "the segment mass centre (the pan force on the pelvis midway between the hip joints)."),
+          occupant_segment_overrides(),
+          occupant_joint_overrides(),
+          occupant_surface_overrides(),
       });
 }
 
@@ -573,7 +663,9 @@ void markdown(const Field& f, const std::string& path, std::ostringstream& os) {
                          c.max ? fmt::format("{}", *c.max) : "inf", u.empty() ? "" : " " + u);
     }
     os << "| `" << p << "` | " << type << " | " << unit << " | " << def << " | " << doc << " |\n";
-    if (c.kind == FieldKind::section || c.kind == FieldKind::list)
+    if (c.kind == FieldKind::section && !c.name_placeholder.empty() && !c.children.empty())
+      markdown(c.children.front(), p + "." + c.name_placeholder, os);  // the same keys for every name
+    else if (c.kind == FieldKind::section || c.kind == FieldKind::list)
       markdown(c, c.kind == FieldKind::list ? p + "[i]" : p, os);
   }
 }

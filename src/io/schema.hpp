@@ -35,6 +35,9 @@ struct Field {
   std::optional<double> min, max;         // SI bounds for quantity / integer (inclusive)
   bool positive = false;                  // quantity must be > 0
   std::vector<Field> children;            // section / list item
+  // A section of named sections with the same keys (occupant.segments.<segment>): the reference
+  // table shows the keys once, under this placeholder (e.g. "<segment>").
+  std::string name_placeholder;
 };
 
 // The root schema of a case file (sections simulation, cabin, restraint, cushions, crash, seat,

@@ -2,12 +2,23 @@
 // The two built-in occupants of the paper ("Occupant Physical Properties"): a 50th-percentile
 // Part 572 (Hybrid II) dummy and a 50th-percentile civilian male; their scaling; the seated
 // initial position. Every table and its confidence: docs/occupants.md.
+#include <array>
+#include <string_view>
+
 #include "dynamics/occupant_data.hpp"
 #include "dynamics/occupant_model.hpp"
 
 namespace seatsim {
 
 enum class OccupantKind { kHybrid2Dummy50, kHuman50Male };
+
+// Names of the 23 contact surfaces of both built-in occupants, in OccupantModel::surfaces order
+// (case keys occupant.surfaces.<name>; docs/occupants.md §3).
+inline constexpr int kNumBuiltinSurfaces = 23;
+inline constexpr std::array<std::string_view, kNumBuiltinSurfaces> kBuiltinSurfaceNames{
+    "head",      "neck",    "chest",     "shoulder_l", "shoulder_r", "abdomen",   "pelvis",    "upper_arm_l",
+    "elbow_l",   "forearm_l", "hand_l",  "thigh_l",    "knee_l",     "leg_l",     "foot_l",    "upper_arm_r",
+    "elbow_r",   "forearm_r", "hand_r",  "thigh_r",    "knee_r",     "leg_r",     "foot_r"};
 
 // The built-in occupant with the given joint model (the paper's human|dummy choice). Every field
 // is a plain value a case compiler may override afterwards; joint damping, stop stiffness and

@@ -2,11 +2,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "contact/surface_plane.hpp"
 #include "dynamics/kinematics.hpp"
+#include "occupant/occupant_overrides.hpp"
 #include "sim/compile_case.hpp"
+#include "sim/validate_model.hpp"
 
 namespace seatsim {
 namespace {
@@ -108,6 +113,91 @@ void compile_cabin(const Case& c, Model& m) {
   }
 }
 
+// ---- occupant overrides (occupant.segments / joints_override / surfaces) --------------------
+std::optional<double> given_number(const Case& c, const std::string& key) {
+  const CaseNode& n = c.node(key);
+  return n.given ? std::optional<double>(n.number) : std::nullopt;
+}
+std::optional<Vec3> given_vector(const Case& c, const std::string& key) {
+  const CaseNode& n = c.node(key);
+  return n.given ? std::optional<Vec3>(Vec3(n.vector[0], n.vector[1], n.vector[2])) : std::nullopt;
+}
+
+// Every given override key of one named section, for the run's assumptions list.
+void list_given(const Case& c, const std::string& base, std::vector<std::string>& out) {
+  for (const CaseNode& n : c.node(base).children)
+    if (n.given) out.push_back(n.path);
+}
+
+OccupantOverrides read_occupant_overrides(const Case& c, const OccupantModel& occ, std::vector<std::string>& given) {
+  OccupantOverrides o;
+  for (int s = 0; s < kNumSegments; ++s) {
+    const std::string base = fmt::format("occupant.segments.{}", kSegmentLayout[static_cast<std::size_t>(s)].name);
+    SegmentOverride& so = o.segments[static_cast<std::size_t>(s)];
+    so.mass = given_number(c, base + ".mass");
+    so.inertia = given_vector(c, base + ".inertia");
+    so.mass_center_shift = given_vector(c, base + ".mass_center_shift");
+    list_given(c, base, given);
+  }
+  for (int j = 0; j < kNumJoints; ++j) {
+    const std::string base = fmt::format("occupant.joints_override.{}", kJointNames[static_cast<std::size_t>(j)]);
+    JointOverride& jo = o.joints[static_cast<std::size_t>(j)];
+    jo.center_in_parent = given_vector(c, base + ".center_in_parent");
+    jo.center_in_child = given_vector(c, base + ".center_in_child");
+    jo.lower_limit = given_number(c, base + ".lower_limit");
+    jo.upper_limit = given_number(c, base + ".upper_limit");
+    jo.limit_positive = given_vector(c, base + ".limit_positive");
+    jo.limit_negative = given_vector(c, base + ".limit_negative");
+    jo.stop_stiffness = given_number(c, base + ".stop_stiffness");
+    jo.stop_onset = given_number(c, base + ".stop_onset");
+    jo.stop_damping = given_number(c, base + ".stop_damping");
+    jo.damping = given_number(c, base + ".damping");
+    jo.friction_torque = given_number(c, base + ".friction_torque");
+    jo.friction_rate = given_number(c, base + ".friction_rate");
+    // Keys that only one joint type has (the joint types are fixed: docs/dynamics.md).
+    const bool hinge = kSegmentLayout[static_cast<std::size_t>(j + 1)].type == JointType::kHinge;
+    const std::vector<std::string> other_type_keys =
+        hinge ? std::vector<std::string>{"limit_positive", "limit_negative"} : std::vector<std::string>{"lower_limit"};
+    for (const std::string& k : other_type_keys)
+      if (c.node(base + "." + k).given)
+        c.fail(base + "." + k, fmt::format("{} is a {} joint; {} applies to {} joints only",
+                                           kJointNames[static_cast<std::size_t>(j)], hinge ? "hinge" : "ball", k,
+                                           hinge ? "ball" : "hinge"));
+    list_given(c, base, given);
+  }
+  o.surfaces.resize(occ.surfaces.size());
+  for (std::size_t k = 0; k < occ.surfaces.size(); ++k) {
+    const BodySurface& b = occ.surfaces[k];
+    const std::string base = fmt::format("occupant.surfaces.{}", b.name);
+    SurfaceOverride& so = o.surfaces[k];
+    so.semi_axes = given_vector(c, base + ".semi_axes");
+    so.radius = given_number(c, base + ".radius");
+    so.half_length = given_number(c, base + ".half_length");
+    so.offset = given_vector(c, base + ".offset");
+    const std::string bad = surface_override_mismatch(b, so);
+    if (!bad.empty()) {
+      const char* shape = b.shape == ContactShape::kEllipsoid ? "an ellipsoid (give semi_axes)"
+                          : b.shape == ContactShape::kSphere  ? "a sphere (give radius)"
+                                                              : "a cylinder (give radius and half_length)";
+      c.fail(base + "." + bad, fmt::format("the {} surface is {}", b.name, shape));
+    }
+    list_given(c, base, given);
+  }
+  return o;
+}
+
+// A given override value with its SI unit, for the assumptions list.
+std::string override_value(const CaseNode& n) {
+  const std::string unit = si_unit(n.field->dimension);
+  const std::string u = unit.empty() ? "" : " " + unit;
+  const bool angle = n.field->dimension == dim::kAngle;
+  constexpr double deg = 180.0 / kPi;
+  if (n.field->kind == FieldKind::vector3)
+    return fmt::format("[{:.6g}, {:.6g}, {:.6g}]{}", n.vector[0], n.vector[1], n.vector[2], u) +
+           (angle ? fmt::format(" ([{:.6g}, {:.6g}, {:.6g}] deg)", n.vector[0] * deg, n.vector[1] * deg, n.vector[2] * deg) : "");
+  return fmt::format("{:.6g}{}", n.number, u) + (angle ? fmt::format(" ({:.6g} deg)", n.number * deg) : "");
+}
+
 }  // namespace
 
 void compile_occupant_and_seat(const Case& c, Model& m) {
@@ -122,6 +212,21 @@ void compile_occupant_and_seat(const Case& c, Model& m) {
     const double mass = c.present("occupant.mass") ? c.number("occupant.mass") : total_mass(m.occupant);
     m.occupant = scale_occupant(m.occupant, stature, mass);
   }
+  std::vector<std::string> overridden;
+  const OccupantOverrides overrides = read_occupant_overrides(c, m.occupant, overridden);
+  if (!overridden.empty()) {
+    apply_occupant_overrides(m.occupant, overrides);
+    for (const std::string& key : overridden)
+      m.assumptions.push_back({key, override_value(c.node(key)), "given in the case: overrides the built-in value"});
+    bool body = false;
+    for (const std::string& key : overridden)
+      body = body || key.rfind("occupant.segments.", 0) == 0 || key.find(".center_in_") != std::string::npos;
+    if (body)
+      m.assumptions.push_back({"occupant.overrides.joint_resistance", "",
+                               "joint limits, stop stiffness and damping and the dummy constant moment re-derived "
+                               "from the overridden segments (docs/occupants.md §4), then any joints_override values"});
+  }
+  validate_occupant(c, m.occupant);  // before contacts and the placement below use it
   for (const auto& a : m.occupant.assumptions)
     m.assumptions.push_back({std::string(a.tag), "", std::string(a.text)});
   m.settle_time = c.number("occupant.settle_time");

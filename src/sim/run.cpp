@@ -51,6 +51,28 @@ json plane_json(const std::string& name, const Plane& p) {
   return j;
 }
 
+// A joint's resistance constants after scaling and overrides (SI; angles in deg).
+json joint_resistance_json(const JointResistance& r, JointType type) {
+  constexpr double deg = 180.0 / kPi;
+  json j;
+  if (type == JointType::kHinge) {
+    j["lower_limit_deg"] = r.lower_limit * deg;
+    j["upper_limit_deg"] = r.upper_limit * deg;
+  } else if (!r.ball_limit_positive.isZero() || !r.ball_limit_negative.isZero()) {
+    j["limit_positive_deg"] = vec_json(r.ball_limit_positive * deg);
+    j["limit_negative_deg"] = vec_json(r.ball_limit_negative * deg);
+  } else {
+    j["cone_limit_deg"] = r.upper_limit * deg;
+  }
+  j["stop_stiffness_N_m_per_rad"] = r.stop_stiffness;
+  j["stop_onset_deg"] = r.stop_onset * deg;
+  j["stop_damping_N_m_s_per_rad"] = r.stop_damping;
+  j["damping_N_m_s_per_rad"] = r.damping;
+  j["friction_torque_N_m"] = r.friction_torque;
+  j["friction_rate_rad_s"] = r.friction_rate;
+  return j;
+}
+
 // model.json: the run's static geometry, so a report or a script can draw the run.
 json model_json(const Model& m) {
   json j;
@@ -68,16 +90,27 @@ json model_json(const Model& m) {
     }
     segs.push_back({{"name", std::string(kSegmentLayout[static_cast<std::size_t>(s)].name)},
                     {"mass_kg", m.occupant.segments[static_cast<std::size_t>(s)].mass},
+                    {"inertia_kg_m2", vec_json(m.occupant.segments[static_cast<std::size_t>(s)].inertia)},
                     {"surfaces", surf}});
   }
   j["occupant"] = {{"type", m.occupant_type}, {"mass_kg", total_mass(m.occupant)}};
+  // Case keys that overrode a built-in property (occupant.segments / joints_override / surfaces).
+  json overridden = json::array();
+  for (const Assumption& a : m.assumptions)
+    if (a.key.rfind("occupant.segments.", 0) == 0 || a.key.rfind("occupant.joints_override.", 0) == 0 ||
+        a.key.rfind("occupant.surfaces.", 0) == 0)
+      overridden.push_back({{"key", a.key}, {"value", a.value}});
+  j["occupant"]["overridden"] = overridden;
   j["segments"] = segs;
   json joints = json::array();
   for (int k = 0; k < kNumJoints; ++k)
     joints.push_back({{"name", std::string(kJointNames[static_cast<std::size_t>(k)])},
                       {"parent", std::string(kSegmentLayout[static_cast<std::size_t>(kSegmentLayout[static_cast<std::size_t>(k + 1)].parent)].name)},
                       {"child", std::string(kSegmentLayout[static_cast<std::size_t>(k + 1)].name)},
-                      {"in_parent_m", vec_json(m.occupant.joints[static_cast<std::size_t>(k)].in_parent)}});
+                      {"in_parent_m", vec_json(m.occupant.joints[static_cast<std::size_t>(k)].in_parent)},
+                      {"in_child_m", vec_json(m.occupant.joints[static_cast<std::size_t>(k)].in_child)},
+                      {"resistance", joint_resistance_json(m.occupant.resistance[static_cast<std::size_t>(k)],
+                                                           kSegmentLayout[static_cast<std::size_t>(k + 1)].type)}});
   j["joints"] = joints;
   const auto& planes = m.contact.planes;
   j["seat"] = {{"type", "rigid"},

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "dynamics/kinematics.hpp"
 #include "io/validate_text.hpp"
@@ -21,18 +22,72 @@ std::string occupant_key(const Case& c) {
   return "occupant.type";
 }
 
-void validate_occupant(const Case& c, const Model& m) {
+// The override key when the case gave it (occupant.segments.head.mass), else the key that scaled
+// the built-in value.
+std::string override_or_occupant_key(const Case& c, const std::string& key) {
+  return c.node(key).given ? key : occupant_key(c);
+}
+
+void validate_segments(const Case& c, const OccupantModel& o) {
   for (int s = 0; s < kNumSegments; ++s) {
-    const SegmentProperties& p = m.occupant.segments[static_cast<std::size_t>(s)];
+    const SegmentProperties& p = o.segments[static_cast<std::size_t>(s)];
     const std::string_view name = kSegmentLayout[static_cast<std::size_t>(s)].name;
+    const std::string base = fmt::format("occupant.segments.{}", name);
     if (!(p.mass > 0.0) || !std::isfinite(p.mass))
-      c.fail(occupant_key(c), fmt::format("segment {} would have mass {} kg; a mass must be finite and > 0", name, p.mass));
+      c.fail(override_or_occupant_key(c, base + ".mass"),
+             fmt::format("segment {} would have mass {} kg; a mass must be finite and > 0", name, p.mass));
     if (!inertia_is_physical(p.inertia))
-      c.fail(occupant_key(c), fmt::format("segment {} would have principal inertias ({}, {}, {}) kg m^2; each must be "
-                                          "> 0 and at most the sum of the other two (triangle inequality)",
-                                          name, p.inertia.x(), p.inertia.y(), p.inertia.z()));
+      c.fail(override_or_occupant_key(c, base + ".inertia"),
+             fmt::format("segment {} would have principal inertias ({}, {}, {}) kg m^2; each must be "
+                         "> 0 and at most the sum of the other two (triangle inequality)",
+                         name, p.inertia.x(), p.inertia.y(), p.inertia.z()));
   }
 }
+
+// Joint limits after overrides: a hinge's range must be non-empty, a ball's cone positive, and
+// per-axis ball limits either all unset (the cone) or all positive.
+void validate_joints(const Case& c, const OccupantModel& o) {
+  constexpr double kPiDeg = 180.0 / kPi;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const JointResistance& r = o.resistance[static_cast<std::size_t>(j)];
+    const std::string_view name = kJointNames[static_cast<std::size_t>(j)];
+    const std::string base = fmt::format("occupant.joints_override.{}", name);
+    const bool hinge = kSegmentLayout[static_cast<std::size_t>(j + 1)].type == JointType::kHinge;
+    if (hinge && !(r.lower_limit < r.upper_limit))
+      c.fail(c.node(base + ".upper_limit").given ? base + ".upper_limit" : base + ".lower_limit",
+             fmt::format("joint {} would have lower limit {:.4g} deg not below its upper limit {:.4g} deg", name,
+                         r.lower_limit * kPiDeg, r.upper_limit * kPiDeg));
+    if (!hinge && !(r.upper_limit > 0.0))
+      c.fail(base + ".upper_limit", fmt::format("joint {} is a ball joint: its cone limit must be > 0 deg, got {:.4g} deg",
+                                               name, r.upper_limit * kPiDeg));
+    if (!hinge) {
+      const Vec3& pos = r.ball_limit_positive;
+      const Vec3& neg = r.ball_limit_negative;
+      if (pos.isZero() && neg.isZero()) continue;  // the isotropic cone
+      for (int side = 0; side < 2; ++side) {
+        const Vec3& v = side == 0 ? pos : neg;
+        const std::string key = base + (side == 0 ? ".limit_positive" : ".limit_negative");
+        const std::string other = base + (side == 0 ? ".limit_negative" : ".limit_positive");
+        if (!(v.minCoeff() > 0.0 && v.maxCoeff() <= kPi))
+          c.fail(c.node(key).given ? key : other,
+                 fmt::format("joint {} would have per-axis limits {} = ({:.4g}, {:.4g}, {:.4g}) deg; give limit_positive "
+                             "and limit_negative together, every component in (0, 180] deg",
+                             name, side == 0 ? "limit_positive" : "limit_negative", v.x() * kPiDeg, v.y() * kPiDeg,
+                             v.z() * kPiDeg));
+      }
+    }
+  }
+}
+
+void validate_surfaces(const Case& c, const OccupantModel& o) {
+  for (const BodySurface& b : o.surfaces) {
+    if (b.semi_axes.allFinite() && b.semi_axes.minCoeff() > 0.0 && b.offset.allFinite()) continue;
+    c.fail(override_or_occupant_key(c, fmt::format("occupant.surfaces.{}.semi_axes", b.name)),
+           fmt::format("surface {} would have semi-axes ({}, {}, {}) m; each must be finite and > 0", b.name,
+                       b.semi_axes.x(), b.semi_axes.y(), b.semi_axes.z()));
+  }
+}
+
 
 // ---- restraint: webbing table and anchors ----------------------------------------------------
 void validate_webbing(const Case& c, const Model& m) {
@@ -95,6 +150,12 @@ void validate_output_size(const Case& c, const Model& m) {
 
 }  // namespace
 
+void validate_occupant(const Case& c, const OccupantModel& o) {
+  validate_segments(c, o);
+  validate_joints(c, o);
+  validate_surfaces(c, o);
+}
+
 bool inertia_is_physical(const Vec3& i) {
   if (!i.allFinite() || !(i.minCoeff() > 0.0)) return false;
   // Allow rounding in the data (relative 1e-9 of the sum): a thin plate meets it with equality.
@@ -122,7 +183,7 @@ void validate_model(const Case& c, const Model& m) {
   // The name defaults to the file name, which the text check of the file's content did not see.
   if (first_invalid_utf8(m.name))
     c.fail("name", "the case name (from the file name) is not UTF-8 text; give name: in the file");
-  validate_occupant(c, m);
+  validate_occupant(c, m.occupant);
   if (m.has_restraint) {
     validate_webbing(c, m);
     validate_anchors(c, m);

@@ -17,6 +17,11 @@ void validate_simulation(const Case& c, const SimulationSettings& s);
 // simulation.limits.max_samples.
 void validate_model(const Case& c, const Model& m);
 
+// The occupant alone (part of validate_model), also run by the case compiler right after the
+// occupant's scaling and overrides, before contacts and the seated placement use it: segment masses
+// > 0, inertias meeting the triangle inequality, joint limits in order, surface semi-axes > 0.
+void validate_occupant(const Case& c, const OccupantModel& occupant);
+
 // Whether the principal moments of inertia (kg m^2) can belong to a rigid body: each > 0 and each
 // at most the sum of the other two (the triangle inequality; equality for a flat plate).
 bool inertia_is_physical(const Vec3& principal);
