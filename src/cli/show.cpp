@@ -1,6 +1,6 @@
 // `seatsim show CASE`: the fully expanded case, every default filled in, in SI, followed (as YAML
 // comments, so the output still parses back to the same case) by the seated initial position the
-// run's settling procedure finds.
+// run's settling procedure finds and the occupant's segment properties after scaling and overrides.
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
@@ -58,8 +58,8 @@ void add_show_command(CLI::App& app) {
       const Case c = load_case(case_file);
       const Model m = compile_model(c);  // the checks across keys, so `show` rejects what `run` would
       fmt::print("{}", expanded_yaml(c));
-      print_occupant(m);
       if (!no_settle) print_initial_position(find_initial_position(m));
+      print_occupant(m);
     } catch (const CaseError& e) {
       fmt::print(stderr, "{}\n", e.what());
       throw CLI::RuntimeError(kExitBadInput);
