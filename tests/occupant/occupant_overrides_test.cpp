@@ -162,6 +162,48 @@ TEST(OccupantOverrides, SurfaceOverridesSetTheShapesSize) {
   EXPECT_TRUE(has_assumption(over, "occupant.surfaces.neck.half_length"));
 }
 
+// `seatsim show` prints expanded_yaml: the overrides must survive the round trip, in SI.
+TEST(OccupantOverrides, ExpandedCaseKeepsTheOverrides) {
+  const std::string text =
+      "occupant:\n  segments:\n    head: {mass: 10 lb, mass_center_shift: [0, 0, 5 mm]}\n"
+      "  joints_override:\n    knee_l: {upper_limit: 20 deg}\n  surfaces:\n    foot_r: {semi_axes: [5 in, 2 in, 1.5 in]}\n";
+  const Case a = parse_case(text, "a.yaml");
+  const Case b = parse_case(expanded_yaml(a), "b.yaml");
+  for (const char* key : {"occupant.segments.head.mass", "occupant.joints_override.knee_l.upper_limit"}) {
+    EXPECT_TRUE(b.node(key).given) << key;
+    EXPECT_DOUBLE_EQ(b.number(key), a.number(key)) << key;
+  }
+  EXPECT_DOUBLE_EQ(b.number("occupant.segments.head.mass"), 10 * 0.45359237);
+  EXPECT_EQ(b.vector("occupant.surfaces.foot_r.semi_axes"), a.vector("occupant.surfaces.foot_r.semi_axes"));
+  EXPECT_EQ(b.vector("occupant.segments.head.mass_center_shift")[2], 0.005);
+  EXPECT_FALSE(b.node("occupant.segments.chest.mass").given);  // absent stays absent
+}
+
+TEST(OccupantOverrides, UnknownNamesAreErrorsListingTheValidOnes) {
+  auto message = [](const std::string& text) {
+    try {
+      parse_case(text, "u.yaml");
+    } catch (const CaseError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string seg = message("occupant:\n  segments:\n    torso: {mass: 20 kg}\n");
+  EXPECT_NE(seg.find("u.yaml:3:5: occupant.segments.torso: unknown key"), std::string::npos) << seg;
+  EXPECT_NE(seg.find("pelvis, chest, neck, head, upper_arm_l, upper_arm_r, forearm_l, forearm_r, thigh_l, thigh_r, "
+                     "leg_l, leg_r"),
+            std::string::npos)
+      << seg;
+  const std::string joint = message("occupant:\n  joints_override:\n    neck: {damping: 1}\n");
+  EXPECT_NE(joint.find("lumbar, lower_neck, upper_neck, shoulder_l, shoulder_r, elbow_l, elbow_r, hip_l, hip_r, "
+                       "knee_l, knee_r"),
+            std::string::npos)
+      << joint;
+  const std::string key = message("occupant:\n  segments:\n    head: {weight: 5 kg}\n");
+  EXPECT_NE(key.find("occupant.segments.head.weight: unknown key"), std::string::npos) << key;
+  EXPECT_NE(key.find("mass, inertia, mass_center_shift"), std::string::npos) << key;
+}
+
 // The left forearm alone (every other DOF locked: a physical pendulum about the elbow, horizontal
 // at angle 0 in the reference position) falls from rest under gravity into its upper stop,
 // overridden to 30 deg, with all damping off. Independent answers:
