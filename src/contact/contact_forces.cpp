@@ -26,7 +26,9 @@ namespace {
 
 // Broad phase: the clearance of every surface's bounding sphere from every plane,
 // n.(c - q) - R, over contiguous arrays (vectorisable); +inf for planes not yet deployed.
-void compute_clearances(const ContactModel& m, ContactState& s, double t, const ContactInputs& in) {
+// `all_planes` (commit): planes not yet deployed are measured too, so that a surface already
+// past an inflatable restraint's face when it deploys is known to be behind it.
+void compute_clearances(const ContactModel& m, ContactState& s, double t, const ContactInputs& in, bool all_planes) {
   const std::size_t ns = m.surfaces.size();
   for (std::size_t j = 0; j < ns; ++j) {
     const Vec3& c = in.surfaces[j].position;
@@ -37,7 +39,7 @@ void compute_clearances(const ContactModel& m, ContactState& s, double t, const 
   for (std::size_t i = 0; i < m.planes.size(); ++i) {
     const ContactPlane& plane = m.planes[i];
     double* row = s.clearance.data() + i * ns;
-    if (t < plane.active_from) {
+    if (t < plane.active_from && !all_planes) {
       std::fill(row, row + ns, std::numeric_limits<double>::infinity());
       continue;
     }
@@ -56,10 +58,18 @@ void compute_clearances(const ContactModel& m, ContactState& s, double t, const 
   }
 }
 
+// What the narrow phase found of a pair's surface against its plane (ContactState::geometry).
+enum PairGeometry : std::uint8_t {
+  kClear = 0,          // wholly in front of the plane's (infinite) surface
+  kOutsideBounds = 1,  // crossing the plane's surface beyond its bounding rectangle
+  kInsideBounds = 2,   // crossing it within the bounds
+};
+
 // Narrow phase for one pair whose bounding sphere crosses its plane: exact geometry, Fig. 4 /
-// Eq. (3) normal force and friction from the committed hysteresis state (not changed).
-// Returns whether the pair is in contact.
-bool compute_pair_result(const ContactModel& m, ContactState& s, std::size_t k, const ContactInputs& in) {
+// Eq. (3) normal force and friction from the committed hysteresis state (not changed). The pair
+// is in contact when it crosses within the bounds, the plane is deployed, and it did not come
+// from behind (PairSide::behind). Returns the geometry.
+PairGeometry compute_pair_result(const ContactModel& m, ContactState& s, std::size_t k, double t, const ContactInputs& in) {
   const ContactPair& p = m.pairs[k];
   PairResult& r = s.results[k];
   const ContactSurface& surface = m.surfaces[static_cast<std::size_t>(p.surface)];
@@ -70,12 +80,19 @@ bool compute_pair_result(const ContactModel& m, ContactState& s, std::size_t k, 
   // result struct); then bounds, and the velocities only for pairs really in contact.
   Vec3 deepest;
   const double depth = penetration_depth(surface.shape, body, w, &deepest);
-  if (depth <= 0.0) return false;
+  if (depth <= 0.0) return kClear;
   const Vec3 on_plane = deepest + depth * w.normal;
   if (w.bounded) {
     const Vec3 in_plane = on_plane - w.point;
-    if (std::abs(in_plane.dot(w.axis_u)) > w.half_u || std::abs(in_plane.dot(w.axis_v)) > w.half_v) return false;
+    if (std::abs(in_plane.dot(w.axis_u)) > w.half_u || std::abs(in_plane.dot(w.axis_v)) > w.half_v) return kOutsideBounds;
   }
+  // A pair that came from behind (round an edge, or past a bag's face when it deployed) acts
+  // once it is within the padding itself: no deeper than the curve's point 3, where the padding
+  // bottoms (its thickness). A part inside the padding is loaded by it whichever face it came
+  // through (a head that settles onto the top of a seat back); deeper it is behind the padding,
+  // in or beyond the structure, and passes without force.
+  if (t < plane.active_from) return kInsideBounds;
+  if (s.side[k] == PairSide::behind && (p.record_only || depth > p.curve.deflection[2])) return kInsideBounds;
   const Vec3 relative_velocity =
       point_velocity(body, deepest) - point_velocity(in.frames[static_cast<std::size_t>(plane.frame)], deepest);
   const double rate = -w.normal.dot(relative_velocity);  // d(depth)/dt, as in compute_plane_penetration
@@ -95,23 +112,25 @@ bool compute_pair_result(const ContactModel& m, ContactState& s, std::size_t k, 
       r.application_point = in.reference_points[static_cast<std::size_t>(p.reference_point)];
       break;
   }
-  if (p.record_only) return true;
+  if (p.record_only) return kInsideBounds;
   r.normal_force = contact_force(p.curve, s.elements[k], depth, rate);  // Eq. (3)
   const Vec3 slip = relative_velocity + rate * w.normal;  // tangential part: v - (v.n) n
   r.friction_force = friction_force(p.friction, r.normal_force, slip);
-  return true;
+  return kInsideBounds;
 }
 
 // All pairs: broad phase, then the narrow phase for the candidates; keeps the list of touching
-// pairs so that only they are written.
-void compute_pair_results(const ContactModel& m, ContactState& s, double t, const ContactInputs& in) {
+// pairs so that only they are written. `commit`: also measures undeployed planes and stores every
+// pair's geometry in s.geometry (for the side bookkeeping of commit_contacts).
+void compute_pair_results(const ContactModel& m, ContactState& s, double t, const ContactInputs& in, bool commit) {
   assert(in.surfaces.size() >= m.surfaces.size() && in.segments.size() >= static_cast<std::size_t>(m.segment_count));
   for (std::size_t i = 0; i < s.touching_count; ++i) s.results[s.touching[i]].in_contact = false;
   s.touching_count = 0;
-  compute_clearances(m, s, t, in);
+  compute_clearances(m, s, t, in, commit);
   const double* clearance = s.clearance.data();
   const std::uint32_t* cell = s.pair_cell.data();
   const std::size_t np = m.pairs.size();
+  if (commit) std::fill(s.geometry.begin(), s.geometry.end(), std::uint8_t{kClear});
   // Branch-free compaction of the candidates (most pairs are far apart; a branch per pair would
   // mispredict at every candidate), then the narrow phase on the short list, in place.
   std::uint32_t* list = s.touching.data();
@@ -138,8 +157,31 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
       }
       s.plane_ready[pl] = 1;
     }
-    if (compute_pair_result(m, s, k, in)) list[s.touching_count++] = k;
+    const PairGeometry g = compute_pair_result(m, s, k, t, in);
+    if (commit) s.geometry[k] = g;
+    if (s.results[k].in_contact) list[s.touching_count++] = k;
   }
+}
+
+// The side each pair came from, after an accepted step (PairSide). A penetration that begins
+// within the bounds of a deployed plane engages it; one that begins beyond an edge or before
+// deployment is behind, until it is in front again or within the bounds no deeper than the
+// padding's thickness, point 3 (compute_pair_result). An engaged pair that slides over an edge while still penetrating stays
+// engaged (it may slide back onto the face); leaving the plane's half-space resets to front.
+void update_sides(const ContactModel& m, ContactState& s, double t) {
+  for (std::size_t k = 0; k < m.pairs.size(); ++k) {
+    const auto pl = static_cast<std::size_t>(m.pairs[k].plane);
+    const bool active = t >= m.planes[pl].active_from;
+    PairSide& side = s.side[k];
+    const auto g = static_cast<PairGeometry>(s.geometry[k]);
+    if (g == kClear) side = PairSide::front;
+    else if (!active) side = PairSide::behind;
+    else if (g == kInsideBounds) {
+      if (s.results[k].in_contact) side = PairSide::engaged;
+      else if (!s.plane_was_active[pl]) s.deployed_behind[k] = 1;  // behind, and the plane just deployed
+    } else if (side == PairSide::front) side = PairSide::behind;  // crossed beyond an edge
+  }
+  for (std::size_t i = 0; i < m.planes.size(); ++i) s.plane_was_active[i] = t >= m.planes[i].active_from ? 1 : 0;
 }
 
 }  // namespace
@@ -147,7 +189,7 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
 void evaluate_contacts(const ContactModel& m, ContactState& s, double t, const ContactInputs& in,
                        std::span<SegmentWrench> wrenches) {
   assert(wrenches.size() >= static_cast<std::size_t>(m.segment_count));
-  compute_pair_results(m, s, t, in);
+  compute_pair_results(m, s, t, in, false);
   for (int i = 0; i < m.segment_count; ++i) wrenches[static_cast<std::size_t>(i)] = SegmentWrench{};
   for (std::size_t i = 0; i < s.touching_count; ++i) {
     const std::size_t k = s.touching[i];
@@ -162,13 +204,14 @@ void evaluate_contacts(const ContactModel& m, ContactState& s, double t, const C
 }
 
 void commit_contacts(const ContactModel& m, ContactState& s, double t, const ContactInputs& in) {
-  compute_pair_results(m, s, t, in);
+  compute_pair_results(m, s, t, in, true);
   for (std::size_t k = 0; k < m.pairs.size(); ++k) {
     const PairResult& r = s.results[k];
     // Out of contact the element is at zero deformation (and so restarts on its loading curve).
     if (!m.pairs[k].record_only) commit_deflection(m.pairs[k].curve, s.elements[k], r.in_contact ? r.penetration : 0.0);
   }
   record_contact_events(m, s, t, in.frames[static_cast<std::size_t>(m.aircraft_frame)]);
+  update_sides(m, s, t);
 }
 
 }  // namespace seatsim

@@ -83,7 +83,7 @@ void check_contact_model(const ContactModel& m) {
 }
 
 std::span<const std::string_view> contact_assumptions() {
-  static constexpr std::array<std::string_view, 4> kList = {
+  static constexpr std::array<std::string_view, 5> kList = {
       kStickVelocityAssumption,
       "contact unloading: F = Fu (d/du)^4 (data.md §5.2 [D]) clamped to the loading curve where the quartic would lie "
       "above it (no energy generated)",
@@ -91,6 +91,11 @@ std::span<const std::string_view> contact_assumptions() {
       "curve was last left (the paper describes a single cycle)",
       "contact geometry: each surface is rigid and its penetration is the depth of its deepest point below the "
       "undeformed plane (paper, External Forces)",
+      "contact planes are one-sided: a surface acts on a plane only if its penetration began in front of the face "
+      "within the bounds; one that crossed the plane's extension beyond an edge, or was past an inflatable "
+      "restraint's face when it deployed, passes behind it without force until it is in front again or within "
+      "the bounds no deeper than the curve's point 3, taken as the padding's thickness (deeper it is behind the "
+      "padding; a penalty force there would push the part out through the face)",
   };
   return kList;
 }
@@ -98,12 +103,16 @@ std::span<const std::string_view> contact_assumptions() {
 ContactState make_contact_state(const ContactModel& m) {
   ContactState s;
   s.elements.assign(m.pairs.size(), ForceDeflectionState{});
+  s.side.assign(m.pairs.size(), PairSide::front);
+  s.deployed_behind.assign(m.pairs.size(), 0);
+  s.geometry.assign(m.pairs.size(), 0);
   s.results.assign(m.pairs.size(), PairResult{});
   s.world_planes.assign(m.planes.size(), Plane{});
   s.plane_normal.assign(m.planes.size(), Vec3::UnitZ());
   s.plane_local_offset.resize(m.planes.size());
   for (std::size_t i = 0; i < m.planes.size(); ++i) s.plane_local_offset[i] = m.planes[i].plane.normal.dot(m.planes[i].plane.point);
   s.plane_ready.assign(m.planes.size(), 0);
+  s.plane_was_active.assign(m.planes.size(), 0);
   s.surface_x.assign(m.surfaces.size(), 0.0);
   s.surface_y.assign(m.surfaces.size(), 0.0);
   s.surface_z.assign(m.surfaces.size(), 0.0);

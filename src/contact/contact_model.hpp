@@ -106,9 +106,25 @@ struct ContactEvent {                    // one contact from first touch to sepa
   double peak_penetration = 0.0;         // m
 };
 
+// Which side of its plane a pair's surface came from (commit_contacts, per pair). The planes are
+// one-sided: a surface that crossed the plane's (infinite) surface outside its bounds, or while
+// the plane was not yet deployed, has come round the edge or was already behind the face; it is
+// not pushed out through the face but passes freely until it is in front again (or, within the
+// bounds, no deeper than its curve's point 3: inside the padding).
+enum class PairSide : std::uint8_t {
+  front,    // at the last accepted step wholly in front of the plane (or no step accepted yet)
+  engaged,  // penetrating, and the penetration began in front of the face within its bounds
+  behind,   // penetrating, but it began outside the bounds or before the plane was deployed
+};
+
 struct ContactState {
   // commit_contacts: the hysteresis of each pair's element (model.pairs order).
   std::vector<ForceDeflectionState> elements;
+  // commit_contacts: the side each pair's surface came from (model.pairs order).
+  std::vector<PairSide> side;
+  // commit_contacts: 1 for a pair whose surface was behind its plane's face when the plane was
+  // deployed (an inflatable restraint triggered with the occupant already past its face).
+  std::vector<std::uint8_t> deployed_behind;
   // evaluate_contacts: per-pair results of the last evaluation.
   std::vector<PairResult> results;
   // evaluate_contacts scratch (sized by make_contact_state; never resized in a step):
@@ -116,6 +132,8 @@ struct ContactState {
   std::vector<Vec3> plane_normal;              // (planes) unit normals, world
   std::vector<double> plane_local_offset;      // (planes) n.q in the carrying frame's axes, m: from the model
   std::vector<std::uint8_t> plane_ready;       // (planes) world_planes[i] is current
+  std::vector<std::uint8_t> plane_was_active;  // (planes) active at the last accepted step
+  std::vector<std::uint8_t> geometry;          // (pairs) PairGeometry of the last commit evaluation
   std::vector<double> surface_x, surface_y, surface_z;  // (surfaces) centres, world, m
   std::vector<double> surface_radius;          // (surfaces) bounding radii, m: copied from the model
   std::vector<double> clearance;               // (planes x surfaces) n.(c - q) - bounding radius, m; +inf if inactive

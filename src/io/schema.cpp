@@ -486,10 +486,51 @@ Field restraint_section() {
 }
 
 
+// Inflatable restraints (the paper's optional inflatable restraint, issue 4): each a deployed bag
+// face, absent before its trigger time, with its own force-deflection characteristic.
+Field airbag_list() {
+  Field name = text("name", std::nullopt, "Name used in contact events and channels (letters, digits, _).");
+  name.required = true;
+  Field point = vector3("point", dim::kLength, std::nullopt,
+                        "A point of the deployed bag face (its centre when bounded), aircraft axes.");
+  point.required = true;
+  Field normal = vector3("normal", dim::kNone, std::nullopt, "Normal of the face, pointing toward the occupant, aircraft axes.");
+  normal.required = true;
+  Field trigger = bounded(quantity("trigger_time", dim::kTime, std::nullopt,
+                                   "Time from t = 0 at which the bag face is deployed (no force before it)."),
+                          0.0, {});
+  trigger.required = true;
+  Field curve = table("force_deflection", {dim::kLength, dim::kForce}, {"deflection", "force"},
+                      "Bag loading points 1, 2, 3 of force against the depth of a body surface in the face "
+                      "(the paper's Fig. 4); beyond point 2 unloading is fourth-order (the vented bag's loss).");
+  curve.required = true;
+  return list("airbags",
+              "Inflatable restraints: each a plane (bounded or not) deployed at its trigger time and acting "
+              "like a cushion on the listed body surfaces.",
+              {
+                  name, point, normal,
+                  vector3("u_axis", dim::kNone, std::nullopt, "In-plane axis of the bounding rectangle (with size)."),
+                  section("size", "Bounding rectangle of the deployed face; absent: unbounded.",
+                          {
+                              positive(quantity("u", dim::kLength, std::nullopt, "Extent along u_axis.")),
+                              positive(quantity("v", dim::kLength, std::nullopt, "Extent along normal x u_axis.")),
+                          }),
+                  trigger, curve,
+                  bounded(quantity("rate_coefficient", dim::kInverseVelocity, "0 s/m", "C of Eq. (3)."), 0.0, {}),
+                  // Fabric on the dummy's skin or clothing: the value used for cabin padding.
+                  bounded(quantity("friction", dim::kNone, "0.3", "Coulomb friction coefficient of the bag fabric."),
+                          0.0, 5.0),
+                  text("surfaces", "head neck chest arms",
+                       "Body surfaces the bag acts on: surface names (head, neck, chest, shoulder_l, ...) or the "
+                       "groups arms (upper arms, elbows, forearms, hands), legs (thighs, knees, lower legs, feet) "
+                       "and all."),
+              });
+}
+
 Field cabin_section() {
   Field pad = table("force_deflection", {dim::kLength, dim::kForce}, {"deflection", "force"},
                     "Padding loading points 1, 2, 3 (the paper's Fig. 4); required unless record_only.");
-  Field name = text("name", std::nullopt, "Name used in contact events.");
+  Field name = text("name", std::nullopt, "Name used in contact events and channels (letters, digits, _).");
   name.required = true;
   Field point = vector3("point", dim::kLength, std::nullopt, "A point of the plane (its centre when bounded), aircraft axes.");
   point.required = true;
@@ -512,6 +553,7 @@ Field cabin_section() {
                    bounded(quantity("rate_coefficient", dim::kInverseVelocity, "0 s/m", "C of Eq. (3)."), 0.0, {}),
                    bounded(quantity("friction", dim::kNone, "0.3", "Coulomb friction coefficient."), 0.0, 5.0),
                }),
+          airbag_list(),
       });
 }
 

@@ -2,8 +2,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <sstream>
 #include <stdexcept>
 
+#include "contact/inflatable_restraint.hpp"
 #include "contact/surface_plane.hpp"
 #include "dynamics/kinematics.hpp"
 #include "sim/compile_case.hpp"
@@ -65,30 +67,51 @@ double clearance(const Model& m, const OccupantData& d, const Plane& plane, std:
   return lowest;
 }
 
+// ---- cabin planes and inflatable restraints (issue 4) ----------------------------------------
+// The plane of cabin.planes[k] or cabin.airbags[k] (`base`): point, normal, optional bounds.
+Plane cabin_plane_geometry(const Case& c, const std::string& base) {
+  const auto pt = c.vector(base + ".point");
+  const auto nv = c.vector(base + ".normal");
+  const Vec3 normal(nv[0], nv[1], nv[2]);
+  if (normal.norm() < 1e-9) c.fail(base + ".normal", "must not be zero");
+  Plane p;
+  p.point = Vec3(pt[0], pt[1], pt[2]);
+  p.normal = normal.normalized();
+  const bool sized = c.present(base + ".size.u") || c.present(base + ".size.v");
+  if (sized) {
+    if (!c.present(base + ".size.u") || !c.present(base + ".size.v")) c.fail(base + ".size", "give both u and v");
+    if (!c.present(base + ".u_axis")) c.fail(base + ".u_axis", "is required with size");
+    const auto u = c.vector(base + ".u_axis");
+    Vec3 uu(u[0], u[1], u[2]);
+    uu -= uu.dot(p.normal) * p.normal;  // keep it in the plane
+    if (uu.norm() < 1e-9) c.fail(base + ".u_axis", "must not be parallel to the normal");
+    p = rectangle(p.point, p.normal, uu, 0.5 * c.number(base + ".size.u"), 0.5 * c.number(base + ".size.v"));
+  }
+  return p;
+}
+
+// A cabin plane or airbag name: it names channels (cabin_<name>_normal_N), so an identifier, and
+// contact events, so unique among all contact planes (the seat's pan, back and floor included).
+const std::string& contact_plane_name(const Case& c, const std::string& base, const ContactModel& cm) {
+  const std::string& name = c.text(base + ".name");
+  const bool identifier = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_';
+  });
+  if (!identifier)
+    c.fail(base + ".name", fmt::format("'{}' must be made of letters, digits and _ (it names channels)", name));
+  for (const ContactPlane& p : cm.planes)
+    if (p.name == name) c.fail(base + ".name", fmt::format("duplicate contact plane name '{}'", name));
+  return name;
+}
+
 // Cabin planes (category 2): padded planes with their own curve, or record-only as in the paper.
 void compile_cabin(const Case& c, Model& m) {
   const CaseNode& planes = c.node("cabin.planes");
   ContactModel& cm = m.contact;
   for (std::size_t k = 0; k < planes.children.size(); ++k) {
     const std::string base = fmt::format("cabin.planes[{}]", k);
-    const auto pt = c.vector(base + ".point");
-    const auto nv = c.vector(base + ".normal");
-    const Vec3 normal(nv[0], nv[1], nv[2]);
-    if (normal.norm() < 1e-9) c.fail(base + ".normal", "must not be zero");
-    Plane p;
-    p.point = Vec3(pt[0], pt[1], pt[2]);
-    p.normal = normal.normalized();
-    const bool sized = c.present(base + ".size.u") || c.present(base + ".size.v");
-    if (sized) {
-      if (!c.present(base + ".size.u") || !c.present(base + ".size.v")) c.fail(base + ".size", "give both u and v");
-      if (!c.present(base + ".u_axis")) c.fail(base + ".u_axis", "is required with size");
-      const auto u = c.vector(base + ".u_axis");
-      Vec3 uu(u[0], u[1], u[2]);
-      uu -= uu.dot(p.normal) * p.normal;  // keep it in the plane
-      if (uu.norm() < 1e-9) c.fail(base + ".u_axis", "must not be parallel to the normal");
-      p = rectangle(p.point, p.normal, uu, 0.5 * c.number(base + ".size.u"), 0.5 * c.number(base + ".size.v"));
-    }
-    const int plane = add_plane(cm, c.text(base + ".name"), p);
+    const Plane p = cabin_plane_geometry(c, base);
+    const int plane = add_plane(cm, contact_plane_name(c, base, cm), p);
     m.cabin_planes.push_back(plane);
     if (c.flag(base + ".record_only")) {
       add_record_only_pairs(cm, plane);
@@ -105,6 +128,63 @@ void compile_cabin(const Case& c, Model& m) {
       pair.friction.coefficient = c.number(base + ".friction");
       add_pair(cm, pair);
     }
+  }
+}
+
+// The body surfaces named in cabin.airbags[k].surfaces: names and the groups arms, legs, all.
+std::vector<int> airbag_surfaces(const Case& c, const std::string& key, const ContactModel& cm) {
+  std::vector<std::string> names;
+  for (const ContactSurface& s : cm.surfaces) names.push_back(s.name);
+  std::vector<int> out;
+  auto add = [&](int i) {
+    if (std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
+  };
+  auto add_prefixed = [&](std::initializer_list<const char*> prefixes) {
+    for (int i = 0; i < static_cast<int>(names.size()); ++i)
+      for (const char* pre : prefixes)
+        if (names[static_cast<std::size_t>(i)].rfind(pre, 0) == 0) add(i);
+  };
+  std::istringstream words(c.text(key));
+  std::string w;
+  while (words >> w) {
+    if (w == "all") {
+      for (int i = 0; i < static_cast<int>(names.size()); ++i) add(i);
+    } else if (w == "arms") {
+      add_prefixed({"upper_arm_", "elbow_", "forearm_", "hand_"});
+    } else if (w == "legs") {
+      add_prefixed({"thigh_", "knee_", "leg_", "foot_"});
+    } else {
+      const auto it = std::find(names.begin(), names.end(), w);
+      if (it == names.end()) {
+        std::vector<std::string> words_known = names;
+        for (const char* g : {"arms", "legs", "all"}) words_known.emplace_back(g);
+        const std::string near = closest_match(w, words_known);
+        c.fail(key, fmt::format("no body surface '{}'{}; expected surface names or arms, legs, all", w,
+                                near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)));
+      }
+      add(static_cast<int>(it - names.begin()));
+    }
+  }
+  if (out.empty()) c.fail(key, "names no body surface; expected surface names or arms, legs, all");
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Inflatable restraints (cabin.airbags): a deployed face fixed to the aircraft, absent before its
+// trigger time (contact/inflatable_restraint.hpp).
+void compile_airbags(const Case& c, Model& m) {
+  const CaseNode& bags = c.node("cabin.airbags");
+  ContactModel& cm = m.contact;
+  for (std::size_t k = 0; k < bags.children.size(); ++k) {
+    const std::string base = fmt::format("cabin.airbags[{}]", k);
+    InflatableRestraint bag;
+    bag.surface = cabin_plane_geometry(c, base);
+    bag.name = contact_plane_name(c, base, cm);
+    bag.trigger_time = c.number(base + ".trigger_time");
+    bag.curve = compile_curve(c, base);
+    bag.friction.coefficient = c.number(base + ".friction");
+    const std::vector<int> surfaces = airbag_surfaces(c, base + ".surfaces", cm);
+    m.airbag_planes.push_back(add_inflatable_restraint(cm, bag, surfaces));
   }
 }
 
@@ -194,6 +274,7 @@ void compile_occupant_and_seat(const Case& c, Model& m) {
   m.assumptions.push_back({"injury.head_strike_speed", "1 m/s",
                            "assumption: a head contact is a strike (HIC over its interval) when it begins at 1 m/s or more"});
   compile_cabin(c, m);
+  compile_airbags(c, m);
   for (std::string_view a : contact_assumptions()) m.assumptions.push_back({"contact", "", std::string(a)});
   try {
     check_contact_model(cm);
@@ -217,21 +298,27 @@ void compile_occupant_and_seat(const Case& c, Model& m) {
     m.posture.pelvis_position += Vec3(delta.x(), 0, delta.y());
     place_seated(m.occupant, m.posture, d);
   }
-  // No body surface may start inside a cabin plane (it would be expelled with a huge force).
-  for (std::size_t k = 0; k < m.cabin_planes.size(); ++k) {
-    const ContactPlane& cp = m.contact.planes[static_cast<std::size_t>(m.cabin_planes[k])];
-    for (const BodySurface& b : m.occupant.surfaces) {
+  // No body surface may start inside a cabin plane (it would be expelled with a huge force) nor
+  // inside the deployed face of an airbag it is paired with (it would be behind the face).
+  auto check_start_outside = [&](int plane, const std::string& key, const char* what) {
+    const ContactPlane& cp = m.contact.planes[static_cast<std::size_t>(plane)];
+    for (const ContactPair& pair : m.contact.pairs) {
+      if (pair.plane != plane) continue;
+      const BodySurface& b = m.occupant.surfaces[static_cast<std::size_t>(pair.surface)];
       const auto i = static_cast<std::size_t>(b.segment);
       RigidMotion body;
       body.position = d.position[i] + d.rotation[i] * b.offset;
       body.rotation = d.rotation[i] * b.orientation.toRotationMatrix();
       const PlanePenetration pen = compute_plane_penetration(to_shape(b), body, cp.plane, RigidMotion{});
       if (pen.depth > 1e-3 && pen.inside_bounds)
-        c.fail(fmt::format("cabin.planes[{}].point", k),
-               fmt::format("the occupant's {} starts {:.0f} mm inside cabin plane '{}'; move the plane", b.name,
-                           pen.depth * 1e3, cp.name));
+        c.fail(key, fmt::format("the occupant's {} starts {:.0f} mm inside {} '{}'; move the plane", b.name,
+                                pen.depth * 1e3, what, cp.name));
     }
-  }
+  };
+  for (std::size_t k = 0; k < m.cabin_planes.size(); ++k)
+    check_start_outside(m.cabin_planes[k], fmt::format("cabin.planes[{}].point", k), "cabin plane");
+  for (std::size_t k = 0; k < m.airbag_planes.size(); ++k)
+    check_start_outside(m.airbag_planes[k], fmt::format("cabin.airbags[{}].point", k), "the deployed face of airbag");
   const double feet = clearance(m, d, floor, {Segment::kLegL, Segment::kLegR});
   if (feet < -0.005)
     c.fail("seat.floor_height", fmt::format("the feet would start {:.0f} mm below the floor: raise floor_height or "

@@ -58,6 +58,7 @@ struct Model {
   SeatStructureModel seat_structure;  // finite-element seat, energy absorber (seat_coupling.hpp)
   ContactModel contact;
   std::vector<int> cabin_planes;  // indices in ContactModel::planes
+  std::vector<int> airbag_planes; // cabin.airbags: indices in ContactModel::planes (inflatable restraints)
   // ---- restraint --------------------------------------------------------------------------
   bool has_restraint = false;
   RestraintModel restraint;

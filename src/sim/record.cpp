@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <limits>
+#include <utility>
 
 #include "dynamics/segment_outputs.hpp"
 
@@ -19,15 +20,40 @@ Vec3 to_j211(const Vec3& v) { return {v.x(), -v.y(), -v.z()}; }
 struct PlaneLoad {
   double normal = 0.0, friction = 0.0;  // N
 };
+// Sum over the pairs of `plane` in contact at the last evaluation (the touching list: only they
+// carry force). Friction as the sum of the pairs' magnitudes.
 PlaneLoad plane_load(const Model& m, const SimData& d, int plane) {
   PlaneLoad l;
-  for (std::size_t i = 0; i < m.contact.pairs.size(); ++i) {
-    const auto& r = d.contact.results[i];
-    if (m.contact.pairs[i].plane != plane || !r.in_contact) continue;
+  for (std::size_t i = 0; i < d.contact.touching_count; ++i) {
+    const std::size_t k = d.contact.touching[i];
+    const auto& r = d.contact.results[k];
+    if (m.contact.pairs[k].plane != plane || !r.in_contact) continue;
     l.normal += r.normal_force;
     l.friction += r.friction_force.norm();
   }
   return l;
+}
+
+// Output block 9 (contact with the aircraft interior): per cabin plane and airbag its normal and
+// friction force, cabin_<name>_normal_N / airbag_<name>_normal_N (names are identifiers, checked
+// by compile_cabin / compile_airbags).
+void contact_channel_names(const Model& m, std::vector<std::string>& n) {
+  if (!m.sim.outputs.contacts) return;
+  for (const auto& [planes, prefix] : {std::pair{&m.cabin_planes, "cabin_"}, std::pair{&m.airbag_planes, "airbag_"}})
+    for (int p : *planes) {
+      const std::string& name = m.contact.planes[static_cast<std::size_t>(p)].name;
+      n.push_back(prefix + name + "_normal_N");
+      n.push_back(prefix + name + "_friction_N");
+    }
+}
+void append_contact_channels(const Model& m, const SimData& d, std::vector<double>& v) {
+  if (!m.sim.outputs.contacts) return;
+  for (const std::vector<int>* planes : {&m.cabin_planes, &m.airbag_planes})
+    for (int p : *planes) {
+      const PlaneLoad l = plane_load(m, d, p);
+      v.push_back(l.normal + 0.0);
+      v.push_back(l.friction + 0.0);
+    }
 }
 
 const char* kSections[kBeltSectionCount] = {"lap_left", "lap_right", "shoulder", "shoulder_right"};
@@ -72,6 +98,7 @@ std::vector<std::string> channel_names(const Model& m) {
     for (const char* c : {"pan_normal_N", "pan_friction_N", "back_normal_N", "back_friction_N", "floor_normal_N",
                           "floor_friction_N"})
       n.emplace_back(c);
+  contact_channel_names(m, n);
   if (o.restraint && m.has_restraint) {
     for (int s = 0; s < kBeltSectionCount; ++s)
       if (section_active(m.restraint.configuration, s)) {
@@ -151,6 +178,7 @@ void append_channel_row(const Model& m, const SimData& d, double t, ChannelTable
       put(l.normal);
       put(l.friction);
     }
+  append_contact_channels(m, d, v);
   if (o.restraint && m.has_restraint) {
     const RestraintForces& f = d.restraint_forces;
     for (int s = 0; s < kBeltSectionCount; ++s)

@@ -90,6 +90,14 @@ json model_json(const Model& m) {
   j["floor"] = {{"point_m", vec_json(fl.point)}, {"normal", vec_json(fl.normal)}};
   j["cabin_planes"] = json::array();
   for (int p : m.cabin_planes) j["cabin_planes"].push_back(plane_json(planes[static_cast<std::size_t>(p)].name, planes[static_cast<std::size_t>(p)].plane));
+  if (!m.airbag_planes.empty()) {
+    j["airbags"] = json::array();
+    for (int p : m.airbag_planes) {
+      json a = plane_json(planes[static_cast<std::size_t>(p)].name, planes[static_cast<std::size_t>(p)].plane);
+      a["trigger_time_s"] = planes[static_cast<std::size_t>(p)].active_from;
+      j["airbags"].push_back(a);
+    }
+  }
   if (m.has_restraint) {
     static const char* names[kBeltSectionCount] = {"A1", "A2", "A3", "A4"};
     json anchors = json::object();
@@ -401,6 +409,11 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   if (m.seat_structure.finite_element || m.seat_structure.absorber.present) s["seat"] = seat_summary(m, d);
   json warnings = json::array();
   if (d.contact.dropped_events) warnings.push_back(fmt::format("{} contact events not stored", d.contact.dropped_events));
+  for (std::size_t k = 0; k < m.contact.pairs.size(); ++k)  // an airbag deployed into the occupant
+    if (d.contact.deployed_behind[k])
+      warnings.push_back(fmt::format("the {} was past the face of airbag '{}' when it deployed: no bag force on it",
+                                     m.contact.surfaces[static_cast<std::size_t>(m.contact.pairs[k].surface)].name,
+                                     m.contact.planes[static_cast<std::size_t>(m.contact.pairs[k].plane)].name));
   if (d.seat.collapsed) warnings.push_back(fmt::format("the seat structure collapsed at t = {} s (summary seat)", d.seat.collapse_time));
   s["warnings"] = warnings;
   // The case's regulation, checked as `seatsim check` does (certification_limits).

@@ -1,0 +1,8 @@
+# expect: cabin.airbags[0].trigger_time: must be at least 0 s
+cabin:
+  airbags:
+    - name: bag
+      point: [0.5 m, 0, 0.8 m]
+      normal: [-1, 0, 0]
+      trigger_time: -5 ms
+      force_deflection: {units: [mm, N], points: [[20, 1000], [60, 4000], [100, 20000]]}
