@@ -219,6 +219,8 @@ std::string override_value(const CaseNode& n) {
     return fmt::format("[{:.6g}, {:.6g}, {:.6g}]{}", n.vector[0], n.vector[1], n.vector[2], u) +
            (angle ? fmt::format(" ([{:.6g}, {:.6g}, {:.6g}] deg)", n.vector[0] * deg, n.vector[1] * deg, n.vector[2] * deg) : "");
   return fmt::format("{:.6g}{}", n.number, u) + (angle ? fmt::format(" ({:.6g} deg)", n.number * deg) : "");
+}
+
 // The body surfaces named in cabin.airbags[k].surfaces: names and the groups arms, legs, all.
 std::vector<int> airbag_surfaces(const Case& c, const std::string& key, const ContactModel& cm) {
   std::vector<std::string> names;
