@@ -52,9 +52,10 @@ seat:
       # tests): E 68.9 GPa, nu 0.33, tensile yield 241 MPa, 2700 kg/m^3.
       - {name: al6061, youngs_modulus: 68.9 GPa, poisson_ratio: 0.33, yield_strength: 241 MPa, density: 2700 kg/m^3}
     sections:
-      # Assumption: 1.5 in x 0.120 in round tube. With 1 in x 0.065 in tubes (the seat module's
-      # fixture) this seat hinges at the rear pan corners under the lap-belt loads and collapses
-      # at about 0.09 s; with these it stays elastic (reactions about 11 kN per stud).
+      # Assumption: 1.5 in x 0.120 in round tube; it stays elastic (reactions about 11 kN per
+      # stud). With 1 in x 0.065 in tubes (the seat module's fixture) it stays elastic too; with
+      # 3/4 in x 0.049 in it hinges at the rear pan corners under the lap-belt loads and
+      # collapses at about 0.036 s (at 12 g it yields and survives: tests/sim/seat_coupling_test.cpp).
       - {name: tube, shape: round_tube, diameter: 38.1 mm, wall: 3.05 mm}
     # Node coordinates in aircraft axes: the pan frame in the pan cushion plane (z = 0; the
     # cushion's thickness is in its force-deflection curve), pan rear edge at the seat reference point.
@@ -188,7 +189,8 @@ seat:
     coupling:
       # The paper's economy: a new seat analysis when a load on the seat has changed by 200 N
       # (about a quarter of the occupant's weight), 50 N once a hinge has formed. Assumption:
-      # tests/sim/seat_coupling_test.cpp shows these converge to the every-step coupling.
+      # tests/sim/seat_coupling_test.cpp shows these converge to the every-step coupling. Each
+      # analysis iterates seat and occupant loads to 0.01 mm (the default coupling.tolerance).
       mode: load_increments
       load_increment: 200 N
       yielded_increment: 50 N

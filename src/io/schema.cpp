@@ -369,6 +369,12 @@ Field seat_structure_section() {
                                         "Change of any load group (pan, back, each anchor, absorber) that triggers an analysis.")),
                       positive(quantity("yielded_increment", dim::kForce, "50 N",
                                         "The increment once a plastic hinge has formed (smaller, as the paper).")),
+                      positive(quantity("tolerance", dim::kLength, "0.01 mm",
+                                        "Each analysis iterates seat and occupant loads (occupant frozen) until no cushion-plane "
+                                        "point within the seat's size and no seat anchor moves by more than this between iterates.")),
+                      bounded(integer("max_iterations", "30",
+                                      "Cap on the iterations of one analysis (then the iterate closest to the fixed point is kept; counted in summary.json)."),
+                              1.0, 1000.0),
                   }),
       });
 }

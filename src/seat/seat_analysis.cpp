@@ -357,7 +357,9 @@ SeatUpdateStatus advance_seat_state(const SeatModel& m, SeatState& s, const Eige
                                              extract_end_forces(w.beam_dforce[e], end));
         lambda = std::min(lambda, l);
       }
-    // Apply the fraction λ of the remaining increment.
+    // Apply the fraction λ of the remaining increment. The load is linear along the step, so
+    // its work is exact at the mid-step load: (p + λΔp/2)·λΔu.
+    s.external_work += (s.applied_load + 0.5 * lambda * w.dp_full).dot(w.du_full) * lambda;
     s.displacement += lambda * w.du_full;
     for (std::size_t e = 0; e < nb; ++e) {
       for (int end = 0; end < 2; ++end) {
@@ -395,6 +397,23 @@ SeatUpdateStatus advance_seat_state(const SeatModel& m, SeatState& s, const Eige
       }
   }
   return SeatUpdateStatus::EventLimit;
+}
+
+void copy_seat_history(const SeatState& from, SeatState& to) {
+  to.applied_load = from.applied_load;  // same sizes: Eigen and std::vector reuse their storage
+  to.displacement = from.displacement;
+  to.beam_end_forces = from.beam_end_forces;
+  to.hinges = from.hinges;
+  to.parameter = from.parameter;
+  to.plastic_work = from.plastic_work;
+  to.external_work = from.external_work;
+  to.plastic_hinge_count = from.plastic_hinge_count;
+  to.collapsed = from.collapsed;
+  to.collapse_parameter = from.collapse_parameter;
+  to.events = from.events;  // within the reserved capacity (the event list never grows past it)
+  to.events_dropped = from.events_dropped;
+  // `to`'s factor is the virgin tangent only if it was and the copied state is all elastic.
+  to.work.tangent_current = to.work.tangent_current && from.plastic_hinge_count == 0;
 }
 
 std::vector<FloorReaction> compute_floor_reactions(const SeatModel& m, const SeatState& s) {

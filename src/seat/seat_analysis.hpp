@@ -59,6 +59,7 @@ struct SeatState {
   std::vector<std::array<HingeState, 2>> hinges;  // per beam end
   double parameter = 0.0;         // load-path parameter of the current equilibrium
   double plastic_work = 0.0;      // energy dissipated in hinges, J
+  double external_work = 0.0;     // work of the applied loads along the event-to-event path, J
   int plastic_hinge_count = 0;    // hinges currently plastic
   bool collapsed = false;         // a mechanism formed; the state stays at the last equilibrium
   double collapse_parameter = 0.0;
@@ -97,6 +98,12 @@ SeatState make_seat_state(const SeatModel& model, int event_capacity = 512);
 // not verified with an allocation counter.
 SeatUpdateStatus advance_seat_state(const SeatModel& model, SeatState& state, const Eigen::VectorXd& target_load,
                                     LoadPath path = {});
+
+// Copies the history of `from` (loads, displacements, end forces, hinges, work, events, collapse)
+// into `to`, a state of the same model, without reallocating; `to`'s workspace is kept (its
+// elastic factor stays valid only if `from` has no plastic hinge). Used by the coupling to start a
+// trial analysis from the committed state and to commit a converged trial.
+void copy_seat_history(const SeatState& from, SeatState& to);
 
 // Floor reaction at one attachment: force and moment the floor exerts on the seat at the node,
 // global axes (the load on the floor fitting is the negative). Free DOFs of the support are ~0.

@@ -182,6 +182,9 @@ void compile_structure(const Case& c, Model& m) {
   ss.mode = c.text(base + ".coupling.mode") == "every_step" ? SeatCouplingMode::every_step : SeatCouplingMode::load_increments;
   ss.load_increment = c.number(base + ".coupling.load_increment");
   ss.yielded_increment = c.number(base + ".coupling.yielded_increment");
+  ss.tolerance = c.number(base + ".coupling.tolerance");
+  ss.max_iterations = static_cast<int>(c.integer(base + ".coupling.max_iterations"));
+  ss.interface_length = size;
   if (ss.absorber.present) {
     const std::string p = "seat.energy_absorber.node";
     if (!c.present(p)) c.fail("seat.energy_absorber", "on a finite_element seat the absorber needs 'node' (the structure node it bears on)");
@@ -190,8 +193,10 @@ void compile_structure(const Case& c, Model& m) {
   for (std::string_view a : kSeatAssumptions)
     if (a != kAbsorberOnsetAssumption && a != kAbsorberBottomingAssumption) m.assumptions.push_back({"seat", "", std::string(a)});
   m.assumptions.push_back({"seat.coupling", "",
-                           "seat analysed at accepted steps only (staggered): the occupant sees the deflection of the last "
-                           "analysis; the cushion planes follow the least-squares rigid motion of their carrier nodes"});
+                           "seat analysed at accepted steps only, each analysis iterated to a fixed point with the occupant "
+                           "frozen at the accepted state (Aitken relaxation, interface tolerance coupling.tolerance); between "
+                           "analyses the occupant sees the deflection of the last one; the cushion planes follow the "
+                           "least-squares rigid motion of their carrier nodes"});
 }
 
 void compile_absorber(const Case& c, Model& m) {

@@ -3,9 +3,12 @@
 #include "sim/seat_coupling.hpp"
 
 #include <Eigen/Geometry>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "contact/contact_forces.hpp"
 #include "seat/seat_loads.hpp"
 #include "sim/model.hpp"
 #include "sim/sim_data.hpp"
@@ -97,29 +100,121 @@ Vec3 rides_on(const SeatModel& fe, const SeatState& st, int n, const Vec3& x) {
   return node_translation(st, n) + node_rotation(st, n).cross(x - node_position(fe, n));
 }
 
-void update_plane_motion(const Model& m, SeatCouplingData& sd) {
+// What the occupant sees of the seat: the rigid motions of the pan and back cushion planes and
+// the displacements of the anchors on the seat, aircraft axes (stroke excluded).
+struct SeatInterface {
+  std::array<Vec3, 2> translation{Vec3::Zero(), Vec3::Zero()};  // m
+  std::array<Vec3, 2> rotation{Vec3::Zero(), Vec3::Zero()};     // rad
+  std::array<Vec3, kBeltSectionCount> anchor{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // m
+};
+// The interface as one vector for the fixed point, m: rotations times the seat's size, so every
+// component is the motion of a point of the seat (a rotation θ moves a point at distance L by θL).
+constexpr int kInterfaceSize = 12 + 3 * kBeltSectionCount;
+using InterfaceVector = Eigen::Matrix<double, kInterfaceSize, 1>;
+
+InterfaceVector pack(const SeatInterface& x, double length) {
+  InterfaceVector v;
+  for (int k = 0; k < 2; ++k) {
+    v.segment<3>(6 * k) = x.translation[static_cast<std::size_t>(k)];
+    v.segment<3>(6 * k + 3) = length * x.rotation[static_cast<std::size_t>(k)];
+  }
+  for (int a = 0; a < kBeltSectionCount; ++a) v.segment<3>(12 + 3 * a) = x.anchor[static_cast<std::size_t>(a)];
+  return v;
+}
+
+SeatInterface unpack(const InterfaceVector& v, double length) {
+  SeatInterface x;
+  for (int k = 0; k < 2; ++k) {
+    x.translation[static_cast<std::size_t>(k)] = v.segment<3>(6 * k);
+    x.rotation[static_cast<std::size_t>(k)] = v.segment<3>(6 * k + 3) / length;
+  }
+  for (int a = 0; a < kBeltSectionCount; ++a) x.anchor[static_cast<std::size_t>(a)] = v.segment<3>(12 + 3 * a);
+  return x;
+}
+
+// The interface of a seat state: planes on the least-squares rigid motion of their carriers (or on
+// the absorber node), anchors on their nodes.
+SeatInterface interface_of(const Model& m, const SeatState& st) {
   const SeatStructureModel& ss = m.seat_structure;
   const SeatModel& fe = *ss.fe;
-  const SeatState& st = *sd.fe;
+  SeatInterface x;
   if (ss.absorber.present) {
     // The stroking seat rides on the absorber node (its guides and the device bear there).
     const int n = ss.absorber.node;
-    sd.plane_center = {node_position(fe, n), node_position(fe, n)};
-    sd.plane_translation = {node_translation(st, n), node_translation(st, n)};
-    sd.plane_rotation = {node_rotation(st, n), node_rotation(st, n)};
-    return;
+    x.translation = {node_translation(st, n), node_translation(st, n)};
+    x.rotation = {node_rotation(st, n), node_rotation(st, n)};
+  } else {
+    const RigidFit* fits[2] = {&ss.pan_fit, &ss.back_fit};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const RigidFit& f = *fits[k];
+      Vec3 mean = Vec3::Zero();
+      for (int n : f.nodes) mean += node_translation(st, n);
+      mean /= static_cast<double>(f.nodes.size());
+      Vec3 b = Vec3::Zero();
+      for (int n : f.nodes) b += (node_position(fe, n) - f.centroid).cross(node_translation(st, n) - mean);
+      x.translation[k] = mean;
+      x.rotation[k] = f.inverse * b;
+    }
   }
-  const RigidFit* fits[2] = {&ss.pan_fit, &ss.back_fit};
-  for (std::size_t k = 0; k < 2; ++k) {
-    const RigidFit& f = *fits[k];
-    Vec3 mean = Vec3::Zero();
-    for (int n : f.nodes) mean += node_translation(st, n);
-    mean /= static_cast<double>(f.nodes.size());
-    Vec3 b = Vec3::Zero();
-    for (int n : f.nodes) b += (node_position(fe, n) - f.centroid).cross(node_translation(st, n) - mean);
-    sd.plane_center[k] = f.centroid;
-    sd.plane_translation[k] = mean;
-    sd.plane_rotation[k] = f.inverse * b;
+  for (std::size_t a = 0; a < kBeltSectionCount; ++a) {
+    const bool carried = ss.absorber.present && ss.absorber.carries_anchor[a];
+    const int node = carried ? ss.absorber.node : ss.anchor_node[a];
+    if (node >= 0) x.anchor[a] = rides_on(fe, st, node, m.anchors[a]);
+  }
+  return x;
+}
+
+void set_interface(SeatCouplingData& sd, const SeatInterface& x) {
+  sd.plane_translation = x.translation;
+  sd.plane_rotation = x.rotation;
+  sd.anchor_displacement = x.anchor;
+}
+
+void update_plane_motion(const Model& m, SeatCouplingData& sd) {
+  const SeatStructureModel& ss = m.seat_structure;
+  if (ss.absorber.present) {
+    const Vec3 c = node_position(*ss.fe, ss.absorber.node);
+    sd.plane_center = {c, c};
+  } else {
+    sd.plane_center = {ss.pan_fit.centroid, ss.back_fit.centroid};
+  }
+  set_interface(sd, interface_of(m, *sd.fe));
+}
+
+// The occupant's loads on the seat (nodal vector sd.load and the group resultants), from the
+// contact and belt forces of the last evaluation.
+void assemble_seat_load(const Model& m, SimData& d) {
+  const SeatStructureModel& ss = m.seat_structure;
+  SeatCouplingData& sd = d.seat;
+  sd.load.setZero();
+  const SeatLoads l = gather_seat_loads(m, d, &sd.load);
+  sd.group_force = l.group;
+  if (ss.absorber.present) {
+    // The stroking seat bears on the absorber node: the device's force along e, the guides'
+    // the other components of its loads (occupant and its own apparent weight) and their moment.
+    const Vec3& e = ss.absorber.direction;
+    const Vec3 carried = l.stroking_force + ss.absorber.stroking_mass * apparent_gravity(m, d);
+    const Vec3 force = carried - carried.dot(e) * e + sd.absorber_force * e;
+    add_nodal_load(*ss.fe, sd.load, ss.absorber.node, force, l.stroking_moment);
+    sd.group_force[kAbsorberGroup] = sd.absorber_force * e;
+  }
+}
+
+// The cushion and belt forces again with the occupant frozen at the accepted state (segment and
+// surface motions of the accept evaluation) and the seat at the interface in sd: the pan and back
+// frames, the contacts, the seat anchors and the belts. Their committed states are not changed
+// (evaluate_contacts and compute_restraint_forces are pure); the next evaluation redoes all this.
+void reevaluate_occupant_loads(const Model& m, SimData& d, double t) {
+  compute_seat_frames(m, d, d.seat.stroke, d.seat.stroke_rate);
+  ContactInputs in;
+  in.segments = d.segment_motion;
+  in.surfaces = d.surface_motion;
+  in.frames = d.frames;
+  in.reference_points = d.reference_points;
+  evaluate_contacts(m.contact, d.contact, t, in, d.contact_wrench);
+  if (d.belts_active) {
+    move_seat_anchors(m, d);
+    compute_restraint_forces(m.restraint, d.restraint, d.restraint_input, d.restraint_forces);
   }
 }
 
@@ -129,9 +224,12 @@ SeatCouplingData make_seat_coupling_data(const Model& m) {
   SeatCouplingData sd;
   sd.group_force.fill(Vec3::Zero());  // Eigen does not zero on {}
   sd.analysed_force.fill(Vec3::Zero());
+  sd.anchor_displacement.fill(Vec3::Zero());
   const SeatStructureModel& ss = m.seat_structure;
   if (ss.finite_element) {
     sd.fe = make_seat_state(*ss.fe);
+    sd.trial = make_seat_state(*ss.fe);
+    sd.best = make_seat_state(*ss.fe);
     sd.load = make_seat_load_vector(*ss.fe);
     sd.reactions = compute_floor_reactions(*ss.fe, *sd.fe);
     sd.peak_reaction_force.assign(sd.reactions.size(), 0.0);
@@ -174,8 +272,7 @@ void move_seat_anchors(const Model& m, SimData& d) {
     const int node = carried ? ss.absorber.node : ss.anchor_node[a];
     if (!carried && node < 0) continue;
     const Vec3& a0 = m.anchors[a];
-    Vec3 disp = Vec3::Zero(), v_rel = Vec3::Zero();
-    if (node >= 0 && sd.fe) disp = rides_on(*ss.fe, *sd.fe, node, a0);
+    Vec3 disp = sd.anchor_displacement[a], v_rel = Vec3::Zero();
     if (carried) {
       disp += sd.stroke * ss.absorber.direction;
       v_rel = sd.stroke_rate * ss.absorber.direction;
@@ -212,18 +309,7 @@ void accept_seat(const Model& m, SimData& d, double t) {
     sd.max_stroke = std::max(sd.max_stroke, sd.stroke);
   }
   if (!ss.finite_element || sd.collapsed) return;
-  sd.load.setZero();
-  const SeatLoads l = gather_seat_loads(m, d, &sd.load);
-  sd.group_force = l.group;
-  if (ss.absorber.present) {
-    // The stroking seat bears on the absorber node: the device's force along e, the guides'
-    // the other components of its loads (occupant and its own apparent weight) and their moment.
-    const Vec3& e = ss.absorber.direction;
-    const Vec3 carried = l.stroking_force + ss.absorber.stroking_mass * apparent_gravity(m, d);
-    const Vec3 force = carried - carried.dot(e) * e + sd.absorber_force * e;
-    add_nodal_load(*ss.fe, sd.load, ss.absorber.node, force, l.stroking_moment);
-    sd.group_force[kAbsorberGroup] = sd.absorber_force * e;
-  }
+  assemble_seat_load(m, d);
   bool due = ss.mode == SeatCouplingMode::every_step || sd.analyses == 0;
   if (!due) {
     const double inc = sd.fe->plastic_hinge_count > 0 ? ss.yielded_increment : ss.load_increment;
@@ -231,8 +317,82 @@ void accept_seat(const Model& m, SimData& d, double t) {
       due = (sd.group_force[g] - sd.analysed_force[g]).norm() >= inc;
   }
   if (!due) return;
+  // Fixed point on the interface x (cushion planes, seat anchors) with the occupant frozen:
+  // x -> H(x) = interface of the seat analysed, from the committed hinge state, under the loads
+  // the occupant puts on it with the seat at x. The staggered scheme is one pass of it (x = the
+  // last analysis); once hinges make the seat softer at an anchor than the belt, |dH/dx| > 1 and
+  // that pass overshoots (the loop diverged from step to step). Interface quasi-Newton with an
+  // inverse Jacobian from least squares, IQN-ILS (Degroote, Bathe & Vierendeels, Comput Struct
+  // 87 (2009) 793, Eqs. (26)-(29)): with the differences V = [Δr], W = [ΔH̃] of the iterates so far,
+  // c = argmin |V c + r_k|, x_{k+1} = H(x_k) + W c — the secant (Newton) step on the modes seen,
+  // plain substitution H(x_k) on the others. The first step is relaxed, x_1 = x_0 + ω r_0, with
+  // Aitken's factor of the last analysis (Küttler & Wall, Comput Mech 43 (2008) 61, Eq. (44)).
+  const double length = ss.interface_length;
   const double t_prev = sd.analyses == 0 ? t : sd.fe->parameter;
-  const SeatUpdateStatus status = advance_seat_state(*ss.fe, *sd.fe, sd.load, {t_prev, t});
+  const SeatInterface last{sd.plane_translation, sd.plane_rotation, sd.anchor_displacement};
+  InterfaceVector x = pack(last, length);
+  InterfaceVector r_prev = InterfaceVector::Zero(), h_prev = InterfaceVector::Zero();
+  using Basis = Eigen::Matrix<double, kInterfaceSize, Eigen::Dynamic, 0, kInterfaceSize, kInterfaceSize>;
+  Basis v(kInterfaceSize, 0), w(kInterfaceSize, 0);  // fixed capacity: no heap allocation
+  double omega = std::clamp(std::abs(sd.relaxation), 0.05, 1.0);
+  SeatUpdateStatus status = SeatUpdateStatus::Reached;
+  double residual = 0.0, best = std::numeric_limits<double>::infinity();
+  int iterations = 0;
+  bool converged = false;
+  for (int k = 0; k < ss.max_iterations; ++k) {
+    if (k > 0) {
+      set_interface(sd, unpack(x, length));
+      reevaluate_occupant_loads(m, d, t);
+      assemble_seat_load(m, d);
+    }
+    copy_seat_history(*sd.fe, *sd.trial);
+    status = advance_seat_state(*ss.fe, *sd.trial, sd.load, {t_prev, t});
+    ++iterations;
+    // A mechanism under the loads of this iterate: the seat cannot carry them (collapse).
+    if (status == SeatUpdateStatus::Collapsed) break;
+    const InterfaceVector h = pack(interface_of(m, *sd.trial), length);
+    const InterfaceVector r = h - x;
+    residual = r.cwiseAbs().maxCoeff();
+    if (residual < best) {  // kept in case the iteration stops at max_iterations
+      best = residual;
+      copy_seat_history(*sd.trial, *sd.best);
+      sd.best_force = sd.group_force;
+    }
+    if (residual <= ss.tolerance) { converged = true; break; }
+    if (k == 0) {
+      x += omega * r;
+    } else {
+      const InterfaceVector dr = r - r_prev;
+      if (dr.squaredNorm() > 0.0) omega = -omega * r_prev.dot(dr) / dr.squaredNorm();  // Aitken, for the next analysis
+      if (v.cols() == kInterfaceSize) {  // full: drop the oldest difference
+        v.leftCols(kInterfaceSize - 1) = v.rightCols(kInterfaceSize - 1).eval();
+        w.leftCols(kInterfaceSize - 1) = w.rightCols(kInterfaceSize - 1).eval();
+      } else {
+        v.conservativeResize(Eigen::NoChange, v.cols() + 1);
+        w.conservativeResize(Eigen::NoChange, w.cols() + 1);
+      }
+      v.col(v.cols() - 1) = dr;
+      w.col(w.cols() - 1) = h - h_prev;
+      const Eigen::ColPivHouseholderQR<Basis> qr(v);
+      const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kInterfaceSize, 1> c = qr.solve(-r);
+      x = h + w * c;
+    }
+    r_prev = r;
+    h_prev = h;
+  }
+  sd.relaxation = omega;
+  if (!converged && status != SeatUpdateStatus::Collapsed) {
+    // Stopped at max_iterations: commit the iterate closest to the fixed point.
+    ++sd.unconverged_analyses;
+    copy_seat_history(*sd.best, *sd.trial);
+    sd.group_force = sd.best_force;
+    residual = best;
+  }
+  sd.coupling_iterations += iterations;
+  sd.most_iterations = std::max(sd.most_iterations, iterations);
+  if (!converged && status != SeatUpdateStatus::Collapsed) ++sd.unconverged_analyses;
+  if (status != SeatUpdateStatus::Collapsed) sd.largest_residual = std::max(sd.largest_residual, residual);
+  copy_seat_history(*sd.trial, *sd.fe);  // commit the last trial
   ++sd.analyses;
   sd.analysed_force = sd.group_force;
   if (status == SeatUpdateStatus::Collapsed) {
@@ -251,6 +411,7 @@ void accept_seat(const Model& m, SimData& d, double t) {
     sd.collapsed = true;
     sd.collapse_time = t;
     sd.deflection_out_of_range = true;
+    set_interface(sd, last);
     return;
   }
   update_plane_motion(m, sd);

@@ -10,10 +10,14 @@
 // move_seat_anchors (inside update_restraint_input), compute_absorber_rate (after the
 // belts) and accept_seat (after an accepted step).
 //
-// Staggered coupling: the seat is analysed at accepted steps only (its hinge history must not see
-// rejected trials); between analyses the occupant sees the last equilibrium deflection. In mode
-// every_step that lags the occupant by one step; in mode load_increments (the paper's economy) a
-// new analysis runs when any load group has changed by the increment since the last one.
+// Coupling: the seat is analysed at accepted steps only (its hinge history must not see rejected
+// trials); between analyses the occupant sees the last equilibrium deflection. In mode every_step
+// an analysis runs after every accepted step; in mode load_increments (the paper's economy) when
+// any load group has changed by the increment since the last one. Each analysis is a fixed-point
+// iteration with the occupant frozen at the accepted state: trial seat analysis from the committed
+// hinge state, cushion and belt loads re-evaluated at the trial cushion planes and anchors, Aitken
+// under-relaxation of the interface motion, until the interface moves less than the tolerance;
+// then the trial is committed (docs/seat.md, "Coupling in a run").
 #include <Eigen/Core>
 #include <array>
 #include <nlohmann/json.hpp>
@@ -71,6 +75,11 @@ struct SeatStructureModel {
   SeatCouplingMode mode = SeatCouplingMode::load_increments;
   double load_increment = 200.0, yielded_increment = 50.0;  // N
   double deflection_limit = 0.0;  // m, a tenth of the seat's largest node distance (small-displacement range)
+  // Interface fixed point: converged when no cushion-plane point (within the seat's size of the
+  // plane's centre) and no seat anchor moves by more than `tolerance` between iterates.
+  double tolerance = 1e-5;        // m
+  int max_iterations = 30;
+  double interface_length = 1.0;  // m, the seat's largest node distance: weights plane rotations
   AbsorberCoupling absorber;
 };
 
@@ -90,6 +99,17 @@ struct SeatCouplingData {
   std::array<Vec3, 2> plane_center{Vec3::Zero(), Vec3::Zero()};       // c, m
   std::array<Vec3, 2> plane_translation{Vec3::Zero(), Vec3::Zero()};  // t, m
   std::array<Vec3, 2> plane_rotation{Vec3::Zero(), Vec3::Zero()};     // θ, rad
+  // Displacement of each anchor on the seat (A1..A4; zero if on the airframe) from the last
+  // analysis, aircraft axes, m (the absorber's stroke is added separately).
+  std::array<Vec3, kBeltSectionCount> anchor_displacement{};
+  std::optional<SeatState> trial;           // the fixed-point iterate's analysis (discarded until converged)
+  std::optional<SeatState> best;            // the trial with the smallest residual so far, and its load groups
+  std::array<Vec3, kSeatLoadGroups> best_force{};
+  long coupling_iterations = 0;             // trial analyses over the run
+  int most_iterations = 0;                  // largest number in one analysis
+  long unconverged_analyses = 0;            // analyses that hit max_iterations (the last trial is committed)
+  double relaxation = 1.0;                  // last Aitken factor (start of the next analysis)
+  double largest_residual = 0.0;            // m, largest interface residual of a committed analysis
   std::vector<FloorReaction> reactions;     // at the last analysis, floor on seat, N, N m
   std::vector<double> peak_reaction_force, peak_reaction_moment;  // (supports) largest |F| N, |M| N m
   long analyses = 0;                        // seat analyses run

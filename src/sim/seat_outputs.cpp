@@ -73,6 +73,12 @@ json seat_summary(const Model& m, const SimData& d) {
     const SeatState& st = *sd.fe;
     s["coupling"] = ss.mode == SeatCouplingMode::every_step ? "every_step" : "load_increments";
     s["analyses"] = sd.analyses;
+    // The fixed point of each analysis (seat_coupling.hpp): trial analyses, the most in one, those
+    // that stopped at max_iterations, and the largest interface residual committed.
+    s["coupling_iterations"] = sd.coupling_iterations;
+    s["most_iterations"] = sd.most_iterations;
+    s["unconverged_analyses"] = sd.unconverged_analyses;
+    s["largest_interface_residual_m"] = sd.largest_residual;
     s["collapsed"] = sd.collapsed;
     if (sd.collapsed) s["collapse_time_s"] = sd.collapse_time;
     if (sd.deflection_out_of_range)
@@ -81,6 +87,7 @@ json seat_summary(const Model& m, const SimData& d) {
       s["collapse_reason"] = "mechanism (singular tangent stiffness)";
     s["plastic_hinges"] = st.plastic_hinge_count;
     s["plastic_work_J"] = st.plastic_work;
+    s["load_work_J"] = st.external_work;  // work of the occupant's loads on the structure
     json events = json::array();
     for (const HingeEvent& e : st.events)
       events.push_back({{"time_s", e.parameter},

@@ -219,6 +219,51 @@ TEST(PlasticCollapse, PlasticWorkMatchesHingeRotationsTimesMp) {
   EXPECT_NEAR(s.plastic_work / sum, 1.0, 1e-9);
 }
 
+// Bending strain energy of the elastic members from their end moments: the moment varies
+// linearly along an unloaded span, M(x) = −Ma (1 − x/L) + Mb x/L, so ∫ M²/2EI dx =
+// L (Ma² − Ma Mb + Mb²) / 6EI per bending plane (Euler–Bernoulli; the axial and torsional terms
+// vanish here). The plastic hinges are at the ends and store nothing.
+double bending_energy(const SeatModel& m, const SeatState& s) {
+  const auto& d = m.description;
+  double u = 0.0;
+  for (std::size_t e = 0; e < d.beams.size(); ++e) {
+    const Section& sec = d.sections[static_cast<std::size_t>(d.beams[e].section)];
+    const double young = d.materials[static_cast<std::size_t>(d.beams[e].material)].youngs_modulus;
+    const double len = m.beams[e].length;
+    const Vector12& f = s.beam_end_forces[e];
+    for (const auto& [k, inertia] : {std::pair{4, sec.second_moment_y}, std::pair{5, sec.second_moment_z}}) {
+      const double ma = f(k), mb = f(6 + k);
+      u += len * (ma * ma - ma * mb + mb * mb) / (6.0 * young * inertia);
+    }
+  }
+  return u;
+}
+
+TEST(PlasticCollapse, LoadWorkIsStrainEnergyPlusPlasticWork) {
+  // Energy balance of the event-to-event path (the conservation law the coupled run's check
+  // "plastic work <= load work" rests on): W_load = U + W_plastic, with U from the end moments.
+  // Elastic part first: Clapeyron, W = P δ / 2 = U.
+  const double L = 0.9, a = L / 3;
+  int c = 0;
+  const SeatDescription d = fixed_fixed_beam(L, a, c);
+  const SeatModel m = compile_seat_model(d);
+  Eigen::VectorXd unit = make_seat_load_vector(m);
+  add_nodal_load(m, unit, c, Vec3(0, 0, -1.0));
+  SeatState e = make_seat_state(m);
+  const double p_first = 0.5 * plastic_moment(d) * L * L / (a * (L - a) * (L - a));  // half the first-yield load: Mp at the near support, P a b² / L² (b = L − a)
+  ASSERT_EQ(advance_seat_state(m, e, p_first * unit, {0, p_first}), SeatUpdateStatus::Reached);
+  ASSERT_EQ(e.plastic_hinge_count, 0);
+  const double delta = -node_translation(e, c).z();
+  EXPECT_NEAR(e.external_work / (0.5 * p_first * delta), 1.0, 1e-9);
+  EXPECT_NEAR(bending_energy(m, e) / e.external_work, 1.0, 1e-6);
+  // To collapse: hinges at the near support, then under the load, then the far support.
+  const SeatState s = load_to_collapse(m, unit, 1e6);
+  ASSERT_GE(s.plastic_hinge_count, 3);
+  EXPECT_GT(s.plastic_work, 0.0);
+  EXPECT_LT(s.plastic_work, s.external_work);
+  EXPECT_NEAR((bending_energy(m, s) + s.plastic_work) / s.external_work, 1.0, 1e-6);
+}
+
 TEST(PlasticHinge, YieldCrossingIsExactForQuadraticPath) {
   // φ along the path: |Mz0 + λ dMz|/Mpz = 1 with My = N = 0 -> λ = (Mpz − Mz0)/dMz.
   const HingeCapacity cap{1e5, 200.0, 100.0};

@@ -223,8 +223,11 @@ namespace {
 // The example seat with 3/4 in x 0.049 in tubes under the same sled pulse: the lap-belt loads on
 // the rear pan corners far exceed the tubes' fully plastic moment (σy Z = 241 MPa x 0.36 cm³ =
 // 87 N m, against about 2 kN m), hinges form, and the run reports the events and the collapse,
-// with the seat channels NaN after it. (With 1 in x 0.065 in tubes the seat hinges but, since
-// the belts hold the occupant, no longer collapses within 0.1 s.)
+// with the seat channels NaN after it: a genuine mechanism (hinges at both rear leg tops, the pan
+// frame and the back roots), found by the fixed-point coupling too, at about 0.036 s. Its hinges
+// dissipated no more than the occupant's loads did on the seat. (With 1 in x 0.065 in tubes the
+// converged coupling keeps the seat elastic; the staggered one-pass coupling made it chatter
+// through hinges forming and unloading.)
 TEST(FiniteElementSeat, WeakSeatHingesAndCollapseAreReported) {
   std::ifstream f(std::string(SEATSIM_SOURCE_DIR) + "/cases/fe-seat-example.yaml");
   std::stringstream ss;
@@ -232,7 +235,7 @@ TEST(FiniteElementSeat, WeakSeatHingesAndCollapseAreReported) {
   std::string t = ss.str();
   const std::string tube = "diameter: 38.1 mm, wall: 3.05 mm";
   t.replace(t.find(tube), tube.size(), "diameter: 19.05 mm, wall: 1.24 mm");
-  t.replace(t.find("duration: 0.2 s"), 15, "duration: 0.04 s");  // collapses at about 0.034 s
+  t.replace(t.find("duration: 0.2 s"), 15, "duration: 0.04 s");  // collapses at about 0.036 s
   const Model m = compile_model(parse_case(t, "weak-seat.yaml"));
   const RunOutput out = run_simulation(m);
   ASSERT_EQ(out.status, RunStatus::completed) << out.failure;
@@ -248,6 +251,9 @@ TEST(FiniteElementSeat, WeakSeatHingesAndCollapseAreReported) {
   EXPECT_NEAR(moment / mp + (n / np) * (n / np), 1.0, 1e-6);
   EXPECT_TRUE(seat["collapsed"].get<bool>());
   EXPECT_TRUE(seat.contains("collapse_reason"));
+  EXPECT_GT(seat["collapse_time_s"].get<double>(), first["time_s"].get<double>());
+  EXPECT_GT(seat["plastic_work_J"].get<double>(), 0.0);
+  EXPECT_LE(seat["plastic_work_J"].get<double>(), seat["load_work_J"].get<double>());
   bool warned = false;
   for (const auto& w : out.summary["warnings"]) warned |= w.get<std::string>().find("collapsed") != std::string::npos;
   EXPECT_TRUE(warned);
@@ -255,4 +261,86 @@ TEST(FiniteElementSeat, WeakSeatHingesAndCollapseAreReported) {
 }
 
 }  // namespace
+}  // namespace seatsim
+
+namespace seatsim {
+namespace seat_coupling_test {
+
+// A seat that yields but survives: the weak seat (3/4 in x 0.049 in tubes) under a 12 g pulse.
+// Hinges form at the right rear pan corner under the lap-belt loads and unload as the load
+// passes its peak; the seat is then softer at the lap anchors than the belts, where the one-pass
+// staggered coupling overshot from step to step (docs/seat.md, "Coupling in a run"). Each
+// analysis is now a fixed point; the independent answer is the same run with the fixed point
+// solved 100 times tighter: the seat's response converges to it as the tolerance tightens.
+std::string yielding_text(const std::string& coupling) {
+  std::ifstream f(std::string(SEATSIM_SOURCE_DIR) + "/cases/fe-seat-example.yaml");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string t = ss.str();
+  const std::string tube = "diameter: 38.1 mm, wall: 3.05 mm";
+  t.replace(t.find(tube), tube.size(), "diameter: 19.05 mm, wall: 1.24 mm");
+  t.replace(t.find("duration: 0.2 s"), 15, "duration: 0.08 s");  // hinges form from 0.038 s, unload at 0.054 s
+  t.replace(t.find("peak: 21 g"), 10, "peak: 12 g");
+  const std::string from = "      mode: load_increments\n      load_increment: 200 N\n      yielded_increment: 50 N\n";
+  t.replace(t.find(from), from.size(), coupling);
+  return t;
+}
+
+struct Yielding {
+  std::vector<std::vector<double>> deflection;  // every seat_<node>_d{x,y,z}_m channel
+  nlohmann::ordered_json seat;
+};
+
+Yielding run_yielding(const std::string& coupling) {
+  const Model m = compile_model(parse_case(yielding_text(coupling), "yielding-seat.yaml"));
+  const RunOutput out = run_simulation(m);
+  EXPECT_EQ(out.status, RunStatus::completed) << out.failure;
+  Yielding y;
+  for (const char* node : {"pan_22", "pan_42", "back_top_left", "back_top_right", "leg_front_left_mid"})
+    for (const char* c : {"_dx_m", "_dy_m", "_dz_m"}) y.deflection.push_back(column(out.channels, std::string("seat_") + node + c));
+  y.seat = out.summary["seat"];
+  return y;
+}
+
+// Largest difference of any deflection channel at any row, m.
+double largest_difference(const Yielding& a, const Yielding& b) {
+  double e = 0.0;
+  for (std::size_t c = 0; c < a.deflection.size(); ++c) e = std::max(e, max_difference(a.deflection[c], b.deflection[c]));
+  return e;
+}
+
+TEST(YieldingSeatCoupling, StaysStableAndConvergesAsTheToleranceTightens) {
+  // Every step: an analysis after each accepted step, so only the tolerance differs.
+  const std::string base = "      mode: every_step\n";
+  const Yielding reference = run_yielding(base + "      tolerance: 0.0001 mm\n      max_iterations: 100\n");
+  double scale = 0.0;
+  for (const auto& c : reference.deflection) scale = std::max(scale, max_abs(c));
+  ASSERT_GT(scale, 1e-3) << "the seat must deflect visibly";
+  const auto& rs = reference.seat;
+  EXPECT_FALSE(rs["collapsed"].get<bool>());
+  EXPECT_FALSE(rs["hinge_events"].empty()) << "the seat must yield";
+  EXPECT_EQ(rs["unconverged_analyses"].get<long>(), 0);
+  // Energy: the hinges dissipate, and no more than the occupant's loads put into the seat (the
+  // rest is the elastic energy still stored: W_load = U + W_plastic, U >= 0).
+  const double wp = rs["plastic_work_J"].get<double>(), wl = rs["load_work_J"].get<double>();
+  EXPECT_GT(wp, 0.0);
+  EXPECT_LE(wp, wl);
+  double previous = 1e300;
+  for (const char* tol : {"1 mm", "0.1 mm", "0.01 mm"}) {
+    const Yielding r = run_yielding(base + fmt::format("      tolerance: {}\n", tol));
+    const double e = largest_difference(r, reference) / scale;
+    std::printf("%s\n", fmt::format("tolerance {}: largest deflection difference {:.5f} of the peak {:.4f} m, {} analyses, "
+                                    "{} iterations, most {}, plastic work {:.3f} J of {:.3f} J load work",
+                                    tol, e, scale, r.seat["analyses"].get<long>(), r.seat["coupling_iterations"].get<long>(),
+                                    r.seat["most_iterations"].get<int>(), r.seat["plastic_work_J"].get<double>(),
+                                    r.seat["load_work_J"].get<double>()).c_str());
+    EXPECT_FALSE(r.seat["collapsed"].get<bool>()) << tol;
+    EXPECT_LE(e, previous) << tol;
+    previous = e;
+  }
+  // The rest is the integrator's: its step sizes follow the coupling's small noise (about 0.5 %).
+  EXPECT_LT(previous, 0.01) << "at the default tolerance within 1 % of the tight solution";
+}
+
+}  // namespace seat_coupling_test
 }  // namespace seatsim
