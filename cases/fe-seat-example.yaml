@@ -52,7 +52,7 @@ seat:
       # tests): E 68.9 GPa, nu 0.33, tensile yield 241 MPa, 2700 kg/m^3.
       - {name: al6061, youngs_modulus: 68.9 GPa, poisson_ratio: 0.33, yield_strength: 241 MPa, density: 2700 kg/m^3}
     sections:
-      # Assumption: 1.5 in x 0.120 in round tube; it stays elastic (reactions about 11 kN per
+      # Assumption: 1.5 in x 0.120 in round tube; it stays elastic (reactions up to about 9 kN per
       # stud). With 1 in x 0.065 in tubes (the seat module's fixture) it stays elastic too; with
       # 3/4 in x 0.049 in it hinges at the rear pan corners under the lap-belt loads and
       # collapses at about 0.036 s (at 12 g it yields and survives: tests/sim/seat_coupling_test.cpp).
