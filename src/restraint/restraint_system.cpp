@@ -202,7 +202,14 @@ void compute_section_forces(const BeltSectionModel& m, const BeltSectionState& s
     out.application_point = t.t1 == t.t2 ? path.application_point
                                          : belt_arc_point(path, belt_application_parameter(path, out.body_force));
     out.contact_normal = ellipsoid_normal(surface, body, out.application_point);
+    // Across the belt on the surface: the plane normal's tangential part (turning the plane
+    // about PQ moves the belt this way).
+    const Vec3 np = path.u.cross(path.v);
+    const Vec3 across = np - np.dot(out.contact_normal) * out.contact_normal;
+    const double na = across.norm();
+    out.slide_direction = na > 0.0 ? Vec3(across / na) : Vec3::Zero();
   } else {
+    out.slide_direction = Vec3::Zero();
     out.body_force = Vec3::Zero();
     out.application_point = path.wrapped ? path.application_point : contact;
     out.contact_normal = Vec3::Zero();
@@ -276,6 +283,7 @@ RestraintState make_restraint_state(const RestraintModel& m, const RestraintInpu
     if (sm.webbing.friction <= 0.0)
       contact = slide_belt_frictionless(e, body, p, buckle, contact, sm.min_contact_z).contact;
     s.sections[i].contact = body.rotation.transpose() * (contact - body.position);
+    s.sections[i].contact_origin = s.sections[i].contact;
     const BeltPath path = wrap_belt(e, body, p, buckle, contact);
     const double lag = (in.anchor_position[sm.anchor] - p).norm();  // anchor -> guide (0 unguided)
     s.sections[i].split =
@@ -365,7 +373,142 @@ Vec3 project_on_pelvis(const RestraintModel& m, const RestraintInput& in, const 
   return r > 0.0 ? Vec3(c + in.pelvis.rotation * (local / r)) : x;
 }
 
+// Regularised Coulomb law: the part of a tangential load beyond the friction limit mu N (N >= 0
+// pressing on; an outward pull leaves no limit). Zero while the load sticks.
+double excess_over_friction(double tangential, double mu, double normal) {
+  const double limit = mu * std::max(normal, 0.0);
+  return tangential > limit ? tangential - limit : tangential < -limit ? tangential + limit : 0.0;
+}
+
+// Rotation of x about the unit axis a through p by angle phi (Rodrigues).
+Vec3 rotate_about(const Vec3& x, const Vec3& p, const Vec3& a, double phi) {
+  const Vec3 r = x - p;
+  const double c = std::cos(phi), sn = std::sin(phi);
+  return p + c * r + sn * a.cross(r) + (1.0 - c) * a.dot(r) * a;
+}
+
+// Load across the belt in the direction its plane turns for +phi about a (N), and the pressing
+// load (N), for a section evaluation.
+void across_and_normal(const BeltSectionForces& f, const Vec3& p, const Vec3& a, double* across, double* normal) {
+  const Vec3& n = f.contact_normal;
+  Vec3 s = a.cross(f.application_point - p);
+  s -= s.dot(n) * n;
+  const double ns = s.norm();
+  *across = ns > 0.0 ? f.body_force.dot(s) / ns : 0.0;
+  *normal = -f.body_force.dot(n);
+}
+
+// Slide rates (docs/restraint.md §5), regularised Coulomb law. A belt section's plane turns
+// about the line PQ at dphi/dt = excess / (tau k): excess = the load across the belt beyond mu N,
+// k = -d(excess)/dphi by a one-sided difference toward the slide (the section evaluated again in
+// the turned plane: geometry, webbing stretch and capstan included), so the excess decays with
+// time constant tau (linearised). The contact point C (body frame) turns with the plane. The
+// latch plate moves along its tangential pull at excess / (tau k), k by a difference along the
+// surface likewise. Zero while stuck; no allocation.
+void compute_slide_rates(const RestraintModel& m, const RestraintState& s, const RestraintInput& in,
+                         RestraintForces& out) {
+  out.slide_rate.setZero();
+  if (!m.integrated_sliding) return;
+  const double tau = m.slide_relaxation_time;
+  const Vec3 b = out.buckle_position;
+  const Vec3 vb = body_point_velocity(in.pelvis, b);
+  for (int i = 0; i < kBeltSectionCount; ++i) {
+    const BeltSectionForces& f = out.sections[i];
+    const BeltSectionModel& sm = m.sections[i];
+    // A guided strap keeps its plane in the body (the guide and the contact point hold it).
+    if (!f.active || !f.in_contact || sm.guided) continue;
+    const Vec3& p = in.anchor_position[sm.anchor];
+    const Vec3 pq = b - p;
+    if (!(pq.norm() > 0.0)) continue;
+    const Vec3 a = pq.normalized();
+    double across = 0.0, normal = 0.0;
+    across_and_normal(f, p, a, &across, &normal);
+    const double mu = sm.webbing.friction;
+    const double excess = excess_over_friction(across, mu, normal);
+    if (excess == 0.0) continue;
+    const double sign = excess > 0.0 ? 1.0 : -1.0;
+    const RestraintBodyMotion& body = motion_of(in, sm.body);
+    const BeltEllipsoid& e = surface_of(m, sm.body);
+    const Vec3 c = body.position + body.rotation * s.sections[i].contact;
+    // Lap-belt floor: a downward slide fades out over the last millimetre above it (continuous in
+    // the state, so the error control can pass it), and stops at it.
+    double floor_factor = 1.0;
+    if (sm.min_contact_z > -1e299) {
+      const Vec3 move = sign * a.cross(f.application_point - p);
+      if ((body.rotation.transpose() * move).z() < 0.0) {
+        constexpr double kFade = 1e-3;  // m
+        const double above = (body.rotation.transpose() * (f.application_point - body.position)).z() - sm.min_contact_z;
+        floor_factor = std::clamp(above / kFade, 0.0, 1.0);
+        if (floor_factor == 0.0) continue;
+      }
+    }
+    constexpr double kDphi = 1e-4;  // rad: ~10 um at the belt, far above round-off of the wrap
+    const double dphi = sign * kDphi;
+    BeltSectionState turned = s.sections[i];
+    turned.contact = body.rotation.transpose() * (rotate_about(c, p, a, dphi) - body.position);
+    BeltSectionForces g;
+    compute_section_forces(sm, turned, e, body, p, in.anchor_velocity[sm.anchor], b, vb, g);
+    double across2 = 0.0, normal2 = 0.0;
+    if (g.in_contact) across_and_normal(g, p, a, &across2, &normal2);
+    const double g0 = across - sign * mu * normal, g1 = across2 - sign * mu * normal2;
+    // Fallback/floor: the geometric stiffness |F| d / r of a belt on a surface of radius r (the
+    // smallest semi-axis) at distance d from the axis; it only matters if the difference is not
+    // restoring (a non-convex spot), and a tenth of it bounds the slide speed.
+    const double d = (f.application_point - p - (f.application_point - p).dot(a) * a).norm();
+    const double k_geo = f.body_force.norm() * d / e.semi_axes.minCoeff();
+    const double k = std::max(-(g1 - g0) / dphi, 0.1 * k_geo);
+    if (!(k > 0.0)) continue;
+    const double rate = floor_factor * excess / (tau * k);  // rad/s
+    out.slide_rate.segment<3>(3 * i) = body.rotation.transpose() * (rate * a.cross(c - p));
+  }
+  if (!out.buckle_stuck) return;
+  // The latch plate on the pelvis: pull of the sections on it (the pelvis holds it with -pull).
+  auto tangential_excess = [&](const Vec3& x, const Vec3& pull, const Vec3& dir, double* along) {
+    const Vec3 n = ellipsoid_normal(m.pelvis_surface, in.pelvis, x);
+    *along = (pull - pull.dot(n) * n).dot(dir);
+    return -pull.dot(n);
+  };
+  const Vec3 pull = -out.buckle_contact_force;
+  const Vec3 n = ellipsoid_normal(m.pelvis_surface, in.pelvis, b);
+  const Vec3 ft = pull - pull.dot(n) * n;
+  const double t = ft.norm();
+  if (!(t > 0.0)) return;
+  const double excess = excess_over_friction(t, m.buckle_friction, -pull.dot(n));
+  if (excess == 0.0) return;
+  const Vec3 dir = ft / t;
+  constexpr double kDb = 1e-5;  // m
+  const Vec3 b1 = project_on_pelvis(m, in, b + kDb * dir);
+  std::array<BeltSectionForces, kBeltSectionCount> scratch;
+  const Vec3 pull1 = sum_section_pulls(m, s, in, b1, scratch, nullptr, nullptr);
+  double t1 = 0.0;
+  const double n1 = tangential_excess(b1, pull1, dir, &t1);
+  const double g0 = t - m.buckle_friction * std::max(-pull.dot(n), 0.0);
+  const double g1 = t1 - m.buckle_friction * std::max(n1, 0.0);
+  // Floor 1e4 N/m (a slack lap belt resists little): only slows the slide of a nearly unloaded
+  // plate, whose excess is small anyway.
+  const double k = std::max(-(g1 - g0) / kDb, 1e4);
+  out.slide_rate.segment<3>(kBuckleSlideOffset) = in.pelvis.rotation.transpose() * (excess / (tau * k) * dir);
+}
+
 }  // namespace
+
+void set_restraint_slide(const RestraintModel& m, RestraintState& s, const RestraintSlide& y) {
+  for (int i = 0; i < kBeltSectionCount; ++i)
+    s.sections[i].contact = s.sections[i].contact_origin + y.segment<3>(3 * i);
+  s.buckle_slide = y.segment<3>(kBuckleSlideOffset);
+  if (!s.buckle_on_pelvis) return;
+  // On the pelvis surface: radial projection in the unit-sphere image (pelvis frame).
+  const BeltEllipsoid& e = m.pelvis_surface;
+  const Vec3 local = s.buckle_origin + s.buckle_slide - e.center;
+  const double r = local.cwiseQuotient(e.semi_axes).norm();
+  s.buckle_on_pelvis_at = r > 0.0 ? Vec3(e.center + local / r) : Vec3(s.buckle_origin + s.buckle_slide);
+}
+
+void reset_restraint_slide_origin(RestraintState& s) {
+  for (BeltSectionState& ss : s.sections) ss.contact_origin = ss.contact;
+  s.buckle_origin = s.buckle_on_pelvis_at;
+  s.buckle_slide = Vec3::Zero();
+}
 
 void compute_restraint_forces(const RestraintModel& m, const RestraintState& s, const RestraintInput& in,
                               RestraintForces& out) {
@@ -424,26 +567,33 @@ void compute_restraint_forces(const RestraintModel& m, const RestraintState& s, 
   out.pelvis.moment += (b - in.pelvis.position).cross(-contact.force);
   out.pelvis_belt_load -= contact.force;
   out.submarining = out.lap_belt_loaded && out.lap_belt_height_above_asis > 0.0;
+  compute_slide_rates(m, s, in, out);
 }
 
 namespace {
 
-// Buckle at an accepted step: stick, or slide over the pelvis until |F_t| = mu N (bisection
-// between the stuck point and the frictionless equilibrium, on the surface), or lift off.
+// The latch plate comes to rest on the pelvis at world point x (on the surface). The slide
+// origin shifts so that origin + the current slide displacement is x.
+void rest_buckle_at(const RestraintInput& in, RestraintState& s, const Vec3& x) {
+  s.buckle_position = x;
+  s.buckle_on_pelvis = true;
+  s.buckle_on_pelvis_at = in.pelvis.rotation.transpose() * (x - in.pelvis.position);
+  s.buckle_origin = s.buckle_on_pelvis_at - s.buckle_slide;
+}
+
+// Buckle at an accepted step: warm start; a free buckle (with friction) that touches the pelvis
+// comes to rest there. Resting, its slide is integrated (compute_slide_rates).
 void commit_buckle(const RestraintModel& m, RestraintState& s, const RestraintInput& in, const RestraintForces& f) {
   s.buckle_position = f.buckle_position;
-  if (!(m.buckle_friction > 0.0)) return;
-  auto rest_at = [&](const Vec3& x) {
-    s.buckle_position = x;
-    s.buckle_on_pelvis = true;
-    s.buckle_on_pelvis_at = in.pelvis.rotation.transpose() * (x - in.pelvis.position);
-  };
-  if (!f.buckle_stuck) {
-    // Free solution: it rests on the pelvis from now on if it touches it.
-    if (f.buckle_contact_force.squaredNorm() > 0.0) rest_at(project_on_pelvis(m, in, f.buckle_position));
-    else s.buckle_on_pelvis = false;
-    return;
-  }
+  if (!(m.buckle_friction > 0.0) || f.buckle_stuck) return;
+  if (f.buckle_contact_force.squaredNorm() > 0.0) rest_buckle_at(in, s, project_on_pelvis(m, in, f.buckle_position));
+  else s.buckle_on_pelvis = false;
+}
+
+// Fit-time placement of a resting latch plate: stick, or slide over the pelvis until |F_t| = mu N
+// (bisection between the stuck point and the frictionless equilibrium, on the surface).
+void relax_buckle(const RestraintModel& m, RestraintState& s, const RestraintInput& in, const RestraintForces& f) {
+  if (!(m.buckle_friction > 0.0) || !f.buckle_stuck) return;
   std::array<BeltSectionForces, kBeltSectionCount> scratch;
   double ft = 0.0, fn = 0.0;
   const Vec3 b0 = f.buckle_position;
@@ -455,7 +605,7 @@ void commit_buckle(const RestraintModel& m, RestraintState& s, const RestraintIn
   RestraintState free_state = s;
   free_state.buckle_on_pelvis = false;
   solve_free_buckle(m, free_state, in, bf, scratch, &iterations, &converged);
-  if (!converged) return;  // no reliable place to slide to: it stays this step
+  if (!converged) return;  // no reliable place to slide to: it stays this pass
   bf = project_on_pelvis(m, in, bf);
   auto excess = [&](double t) {
     const Vec3 x = project_on_pelvis(m, in, b0 + t * (bf - b0));
@@ -470,7 +620,7 @@ void commit_buckle(const RestraintModel& m, RestraintState& s, const RestraintIn
     const double mid = 0.5 * (lo + hi);
     if (excess(mid) > 0.0) lo = mid; else hi = mid;
   }
-  rest_at(project_on_pelvis(m, in, b0 + hi * (bf - b0)));
+  rest_buckle_at(in, s, project_on_pelvis(m, in, b0 + hi * (bf - b0)));
 }
 
 }  // namespace
@@ -494,20 +644,30 @@ void commit_restraint_state(const RestraintModel& m, RestraintState& s, const Re
         update_reel_lock(sm.reel, ss.reel, sf.rate, time, dt);
       }
     }
-    // Belt sliding over the body (frictionless: to least length; else friction-limited).
-    // A guided strap keeps its plane in the body (the guide and the contact point hold it).
-    if (!sm.guided && sf.tension_anchor + sf.tension_buckle > 0.0) {
-      const BeltEllipsoid& e = surface_of(m, sm.body);
-      const RestraintBodyMotion& body = motion_of(in, sm.body);
-      const Vec3 contact = body.position + body.rotation * ss.contact;
-      const BeltSlideResult r =
-          slide_belt(e, body, section_start(sm, body, in.anchor_position[sm.anchor]), f.buckle_position, contact,
-                     sm.webbing.friction, sf.tension_anchor, sf.tension_buckle, sm.min_contact_z);
-      ss.contact = body.rotation.transpose() * (r.contact - body.position);
-    }
   }
   commit_buckle(m, s, in, f);
   update_submarining(s.submarining, f.submarining, f.lap_belt_loaded ? f.lap_belt_height_above_asis : -1e9, time);
+}
+
+void relax_restraint_positions(const RestraintModel& m, RestraintState& s, const RestraintInput& in,
+                               const RestraintForces& f) {
+  for (int i = 0; i < kBeltSectionCount; ++i) {
+    if (!section_active(m.configuration, i)) continue;
+    const BeltSectionModel& sm = m.sections[i];
+    BeltSectionState& ss = s.sections[i];
+    const BeltSectionForces& sf = f.sections[i];
+    // Frictionless: to least length; else friction-limited. A guided strap keeps its plane.
+    if (sm.guided || !(sf.tension_anchor + sf.tension_buckle > 0.0)) continue;
+    const BeltEllipsoid& e = surface_of(m, sm.body);
+    const RestraintBodyMotion& body = motion_of(in, sm.body);
+    const Vec3 contact = body.position + body.rotation * ss.contact;
+    const BeltSlideResult r =
+        slide_belt(e, body, section_start(sm, body, in.anchor_position[sm.anchor]), f.buckle_position, contact,
+                   sm.webbing.friction, sf.tension_anchor, sf.tension_buckle, sm.min_contact_z);
+    ss.contact = body.rotation.transpose() * (r.contact - body.position);
+    ss.contact_origin = ss.contact;
+  }
+  relax_buckle(m, s, in, f);
 }
 
 std::span<const RestraintAssumption> restraint_assumptions() { return kAssumptions; }

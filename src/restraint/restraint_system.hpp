@@ -6,9 +6,12 @@
 // upper-torso (shoulder) ellipsoid, and slide over it. Output: section tensions, the belt loads on
 // the pelvis and chest and the wrenches to add to the occupant.
 //
-// Use: compute_restraint_forces() at every right-hand-side evaluation (pure: the state is
-// const), commit_restraint_state() once per accepted step (hysteresis, belt positions, buckle,
-// reel, submarining). World (inertial) frame, SI units.
+// Use: set_restraint_slide() then compute_restraint_forces() at every right-hand-side evaluation
+// (pure: the state is const; it returns the slide rates to integrate), commit_restraint_state()
+// once per accepted step (hysteresis, capstan splits, reel, buckle mode, submarining). Belt and
+// latch-plate sliding over the body are integrated states (docs/restraint.md §5, §10).
+// World (inertial) frame, SI units.
+#include <Eigen/Core>
 #include <array>
 #include <span>
 #include <string_view>
@@ -28,6 +31,14 @@ inline constexpr int kLapLeftSection = 0;        // A1 - B
 inline constexpr int kLapRightSection = 1;       // A2 - B
 inline constexpr int kShoulderSection = 2;       // A3 - B over the chest
 inline constexpr int kShoulderRightSection = 3;  // A4 - B (double harness only)
+
+// Integrated slide state (docs/restraint.md §5): 3 per section, the displacement of its contact
+// point since the fit (segment frame, m), then 3 for the latch plate resting on the pelvis (its
+// displacement since it came to rest there, pelvis frame, m). The occupant's integrator carries
+// them; compute_restraint_forces() gives their rates from a regularised Coulomb law.
+inline constexpr int kRestraintSlideSize = 3 * kBeltSectionCount + 3;
+inline constexpr int kBuckleSlideOffset = 3 * kBeltSectionCount;
+using RestraintSlide = Eigen::Matrix<double, kRestraintSlideSize, 1>;
 
 enum class RestraintConfiguration { lap, lap_diagonal_left, lap_diagonal_right, lap_double_harness };
 enum class RestraintBody { pelvis, upper_torso };
@@ -58,11 +69,25 @@ struct RestraintModel {
   // restraint_assumptions()): stiff enough that 10 kN of lap load sinks the buckle 1 cm.
   double buckle_contact_stiffness = 1.0e6;
   // Coulomb friction of the buckle on the pelvis, -. > 0: a buckle resting on the pelvis sticks
-  // to it (moves with the pelvis) until the tangential pull exceeds mu N, then slides at the
-  // accepted step to where |F_t| = mu N. 0: the buckle slides freely (pure Newton equilibrium).
+  // to it (moves with the pelvis) until the tangential pull exceeds mu N, then slides over it by
+  // the regularised law (slide_relaxation_time). 0: the buckle slides freely (Newton equilibrium).
   double buckle_friction = 0.0;
   Vec3 asis_point = Vec3::Zero();    // pelvis axes, m: anterior-superior iliac spine (submarining line)
   double submarining_min_tension = 1000.0;  // N, lap tension from which the criterion applies
+  // Relaxation time of the regularised friction law for sliding (belt over the body, latch plate
+  // over the pelvis), s: beyond the friction limit the slide rate is the excess force over
+  // (tau x the stiffness that resists the slide), so the excess decays as exp(-t / tau).
+  // Assumption restraint.slide_regularisation: 0.5 ms is 1/20 of the ~10 ms rise of the belt
+  // loads in a 21 g sled pulse (so the belt follows its Coulomb limit closely: at 1 m/s of slide
+  // the friction force exceeds mu N by about tau v / r = 0.5 % of the load, r ~ 0.1 m) and
+  // above the explicit integrators' ~0.2 ms steps there (stable for h < ~3 tau).
+  double slide_relaxation_time = 5e-4;
+  // true (case: restraint.sliding: integrated): sliding is integrated by the regularised law
+  // above (slide_rate). false (default, accepted_step): the earlier scheme, a quasi-static slide
+  // at each accepted step (relax_restraint_positions, called by the run's accept step). Not the
+  // default yet: about 8x the steps on cami-sled, and it moves the case's peaks by up to 30 %
+  // (docs/restraint.md §10), which the lead should judge first.
+  bool integrated_sliding = false;
   int buckle_max_iterations = 12;          // Newton cap per evaluation
   // N, force residual accepted at the buckle, plus 1e-6 x the sum of tensions: 0.01 N is far below
   // any belt load of interest and above the geometric round-off floor (~1e-3 N at 1e5 N/m).
@@ -89,6 +114,7 @@ struct RestraintInput {
 
 struct BeltSectionState {
   Vec3 contact = Vec3::Zero();  // segment frame, m: belt position on its ellipsoid (plane of the path)
+  Vec3 contact_origin = Vec3::Zero();  // segment frame, m: contact = contact_origin + slide displacement
   double split = 0.0;           // m, free length on the anchor side of the application point (capstan)
   std::array<ForceDeflectionState, 2> webbing{};  // [0] anchor side, [1] buckle side (mu = 0: equal)
   InertiaReelState reel;
@@ -100,6 +126,8 @@ struct RestraintState {
   Vec3 buckle_position = Vec3::Zero();  // world, m, last accepted (warm start)
   bool buckle_on_pelvis = false;        // resting (stuck) on the pelvis; only with buckle_friction > 0
   Vec3 buckle_on_pelvis_at = Vec3::Zero();  // pelvis frame, m, where it rests then
+  Vec3 buckle_origin = Vec3::Zero();  // pelvis frame, m: buckle_on_pelvis_at = on-surface(origin + slide)
+  Vec3 buckle_slide = Vec3::Zero();   // pelvis frame, m: the latch plate's slide displacement last set
   SubmariningState submarining;
 };
 
@@ -127,6 +155,7 @@ struct BeltSectionForces {
   Vec3 lift_buckle = Vec3::Zero();        // world, toward the buckle
   Vec3 guide_force = Vec3::Zero();        // N, world: load on the body at the shoulder guide (guided only)
   Vec3 guide_point = Vec3::Zero();        // world, m
+  Vec3 slide_direction = Vec3::Zero();    // unit world surface tangent across the belt at the application point
 };
 
 struct RestraintForces {
@@ -143,6 +172,9 @@ struct RestraintForces {
   bool lap_belt_loaded = false;          // some lap section above submarining_min_tension
   double lap_belt_height_above_asis = 0.0;  // m, highest loaded lap application point above the ASIS line
   bool submarining = false;              // lap belt loaded and above the ASIS line
+  // d/dt of the slide state (layout of RestraintSlide): belt contact points and latch plate
+  // sliding over the body where the load exceeds the friction limit; 0 while they stick.
+  RestraintSlide slide_rate = RestraintSlide::Zero();
 };
 
 // One section between given end points P (anchor side) and Q (buckle side), with their
@@ -161,13 +193,28 @@ RestraintState make_restraint_state(const RestraintModel& m, const RestraintInpu
 // belts at the initial position.
 double section_path_length(const RestraintModel& m, const RestraintState& s, const RestraintInput& in, int section);
 
-// One evaluation: buckle equilibrium, tensions, loads and wrenches. Pure (state unchanged), no
-// allocation, no exceptions.
+// Sets the state's belt contact points and the resting latch plate's position from the
+// integrated slide displacements y (contact = origin + y; the latch plate projected on the pelvis
+// surface). Call before each compute_restraint_forces() of a run.
+void set_restraint_slide(const RestraintModel& m, RestraintState& s, const RestraintSlide& y);
+// Makes the current positions the origins (call at the fit, with y = 0 from then on).
+void reset_restraint_slide_origin(RestraintState& s);
+
+// Quasi-static placement, for the fit and, without integrated_sliding, at each accepted step: moves each unguided belt to its
+// friction-limited (or least-length) plane for the evaluated tensions, and the resting latch
+// plate to where friction holds it, at once. A few calls with compute_restraint_forces() in
+// between let belts and buckle find their places before the crash starts.
+void relax_restraint_positions(const RestraintModel& m, RestraintState& s, const RestraintInput& in,
+                               const RestraintForces& f);
+
+// One evaluation: buckle equilibrium, tensions, loads, wrenches and slide rates. Pure (state
+// unchanged), no allocation, no exceptions.
 void compute_restraint_forces(const RestraintModel& m, const RestraintState& s, const RestraintInput& in,
                               RestraintForces& out);
 
 // Accept a step at time t (s) of length dt (s): commit webbing and spool hysteresis, capstan
-// splits, reel locking, belt sliding over the body, buckle warm start, submarining record.
+// splits, reel locking, buckle warm start and resting (a free buckle that touches the pelvis
+// comes to rest there), submarining record. Sliding is not done here: it is integrated.
 void commit_restraint_state(const RestraintModel& m, RestraintState& s, const RestraintInput& in,
                             const RestraintForces& f, double time, double dt);
 

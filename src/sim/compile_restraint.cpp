@@ -48,6 +48,8 @@ void compile_restraint(const Case& c, Model& m) {
   // The buckle rests on the pelvis with the same friction as the webbing (restraint helper's
   // finding: a frictionless buckle slides the lap belt under the lone pelvis ellipsoid).
   r.buckle_friction = mu;
+  r.integrated_sliding = c.text("restraint.sliding") == "integrated";
+  r.slide_relaxation_time = c.number("restraint.slide_relaxation_time");
   for (int s = 0; s < kBeltSectionCount; ++s) {
     if (!section_active(r.configuration, s)) continue;
     const int anchor = s;  // A1 lap left, A2 lap right, A3 shoulder (left strap), A4 right strap

@@ -115,7 +115,7 @@ std::string check_instability(const Model& m, const InstabilityBounds& b, const 
 std::string describe_stiffest_dof(const Model& m, SimData& d, double t, const SimState& y) {
   SimState dydt;
   evaluate_step(m, d, t, y, dydt);
-  const auto vdot = dydt.tail<kNv>();
+  const auto vdot = dydt.segment<kNv>(kNq);
   for (int k = 0; k < kNv; ++k)
     if (!std::isfinite(vdot[k]))
       return fmt::format("segment {}: acceleration coordinate {} is {} at t = {:.6g} s", segment_name(segment_of_v(k)), k,
@@ -126,7 +126,7 @@ std::string describe_stiffest_dof(const Model& m, SimData& d, double t, const Si
     if (std::abs(vdot[k]) > std::abs(vdot[rot])) rot = k;
   return fmt::format("at t = {:.6g} s the largest angular acceleration is {:.4g} rad/s^2 (segment {}, coordinate {}), "
                      "the pelvis acceleration {:.4g} m/s^2",
-                     t, std::abs(vdot[rot]), segment_name(segment_of_v(rot)), rot, dydt.tail<kNv>().head<3>().norm());
+                     t, std::abs(vdot[rot]), segment_name(segment_of_v(rot)), rot, vdot.head<3>().norm());
 }
 
 }  // namespace seatsim

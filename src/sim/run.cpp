@@ -276,9 +276,9 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
         {"position_m", vec_json(m.crash.initial_attitude.transpose() * d.occupant.position[i])},
         {"pitch_deg", e.pitch * 180.0 / kPi + 0.0}};
   }
-  const double settled_stroke = y(kNq + kNv);  // the absorber's stroke under the occupant's weight
+  const double settled_stroke = y(kSeatStateOffset);  // the absorber's stroke under the occupant's weight
   y = pack_state(d.occupant);
-  y(kNq + kNv) = settled_stroke;
+  y(kSeatStateOffset) = settled_stroke;
   if (m.has_restraint) {
     d.crash_active = false;  // the aircraft's t = 0 pose
     SimState scratch;

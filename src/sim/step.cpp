@@ -84,9 +84,10 @@ void update_restraint_input(const Model& m, SimData& d) {
 
 namespace {
 
-// 4. Belts (restraint/).
-void compute_belt_forces(const Model& m, SimData& d) {
+// 4. Belts (restraint/), their slide over the body from the integrated state.
+void compute_belt_forces(const Model& m, SimData& d, const SimState& y) {
   update_restraint_input(m, d);
+  set_restraint_slide(m.restraint, d.restraint, y.segment<kRestraintSlideSize>(kRestraintStateOffset));
   compute_restraint_forces(m.restraint, d.restraint, d.restraint_input, d.restraint_forces);
 }
 
@@ -121,7 +122,7 @@ void evaluate_step(const Model& m, SimData& d, double t, const SimState& y, SimS
   compute_seat_frames(m, d, y(kNq + kNv), y(kNq + kNv + 1));  // cushion planes on the deflected seat
   compute_occupant_kinematics(m, d, y);
   compute_contact_forces(m, d, t);
-  if (d.belts_active) compute_belt_forces(m, d);
+  if (d.belts_active) compute_belt_forces(m, d, y);
   apply_external_loads(m, d);
   const Vec3 gravity(0.0, 0.0, -m.crash.gravity);
   compute_forward_dynamics(m.occupant, d.occupant, gravity);
@@ -129,7 +130,11 @@ void evaluate_step(const Model& m, SimData& d, double t, const SimState& y, SimS
   compute_position_derivative(m.occupant, d.occupant.q, d.occupant.v, qdot);
   dydt.head<kNq>() = qdot;
   dydt.segment<kNv>(kNq) = d.occupant.vdot;
-  dydt.tail<kSeatStateSize>() = compute_absorber_rate(m, d);  // the stroking seat
+  dydt.segment<kSeatStateSize>(kSeatStateOffset) = compute_absorber_rate(m, d);  // the stroking seat
+  if (d.belts_active)
+    dydt.segment<kRestraintSlideSize>(kRestraintStateOffset) = d.restraint_forces.slide_rate;
+  else
+    dydt.segment<kRestraintSlideSize>(kRestraintStateOffset).setZero();
 }
 
 void accept_step(const Model& m, SimData& d, double t, const SimState& y) {
@@ -138,8 +143,12 @@ void accept_step(const Model& m, SimData& d, double t, const SimState& y) {
   SimState scratch;
   evaluate_step(m, d, t, y, scratch);
   commit_contacts(m.contact, d.contact, t, contact_inputs(d));
-  if (d.belts_active)
+  if (d.belts_active) {
     commit_restraint_state(m.restraint, d.restraint, d.restraint_input, d.restraint_forces, t, t - d.t_last_accept);
+    // Without integrated sliding, belts and latch plate slide quasi-statically at accepted steps.
+    if (!m.restraint.integrated_sliding)
+      relax_restraint_positions(m.restraint, d.restraint, d.restraint_input, d.restraint_forces);
+  }
   accept_seat(m, d, t);  // absorber commit; seat analysis when due
   d.t_last_accept = t;
 }
@@ -183,9 +192,11 @@ void fit_belts(Model& m, SimData& d) {
     for (int i = 0; i < 5; ++i) {
       compute_restraint_forces(r, st, d.restraint_input, d.restraint_forces);
       commit_restraint_state(r, st, d.restraint_input, d.restraint_forces, 0.0, 1e-4);
+      relax_restraint_positions(r, st, d.restraint_input, d.restraint_forces);
     }
   }
   fit(st, 0.0);
+  reset_restraint_slide_origin(st);  // the run's slide state starts at 0 here (pack_state)
   d.restraint = st;
   compute_restraint_forces(r, d.restraint, d.restraint_input, d.restraint_forces);
   d.belts_active = true;
@@ -195,7 +206,7 @@ SimState pack_state(const OccupantData& occ) {
   SimState y;
   y.head<kNq>() = occ.q;
   y.segment<kNv>(kNq) = occ.v;
-  y.tail<kSeatStateSize>().setZero();
+  y.tail<kSeatStateSize + kRestraintSlideSize>().setZero();
   return y;
 }
 

@@ -8,8 +8,11 @@
 
 namespace seatsim {
 
-// [q; v] of the occupant, then the seat's absorber stroke and rate (seat_coupling.hpp).
-inline constexpr int kStateSize = kNq + kNv + kSeatStateSize;
+// [q; v] of the occupant, then the seat's absorber stroke and rate (seat_coupling.hpp), then the
+// belts' and latch plate's slide over the body (restraint_system.hpp, RestraintSlide).
+inline constexpr int kSeatStateOffset = kNq + kNv;
+inline constexpr int kRestraintStateOffset = kSeatStateOffset + kSeatStateSize;
+inline constexpr int kStateSize = kRestraintStateOffset + kRestraintSlideSize;
 using SimState = Eigen::Matrix<double, kStateSize, 1>;
 
 // Table of contents of a time step (each line a call into the file that owns the mechanism).
