@@ -1,5 +1,6 @@
 #include "integrate/integrator_settings.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,6 +32,13 @@ void check_settings(const IntegratorSettings& s, long size) {
   require(std::isfinite(s.atol) && s.atol >= 0.0, "atol must be >= 0");
   check_components(s.rtol_components, size, "rtol_components");
   check_components(s.atol_components, size, "atol_components");
+  if (!s.counted_components.empty()) {
+    require(static_cast<long>(s.counted_components.size()) == size,
+            "counted_components has " + std::to_string(s.counted_components.size()) + " entries, expected " +
+                std::to_string(size) + " (one per state component) or none");
+    require(std::find(s.counted_components.begin(), s.counted_components.end(), true) != s.counted_components.end(),
+            "counted_components counts no component");
+  }
   if (!s.fixed_step) {
     // Each component needs atol > 0, or a component that stays exactly zero would have a
     // zero error scale and demand an exact step.

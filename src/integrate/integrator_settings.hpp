@@ -35,6 +35,10 @@ struct IntegratorSettings {
   double atol = 1.0e-8;
   std::vector<double> rtol_components;
   std::vector<double> atol_components;
+  // Components that enter the mean of the norm (empty: all). A component that is not part of
+  // this problem (an absent seat's stroke, slides that are not integrated) stays zero; counted,
+  // it would only dilute the mean and loosen the test on the others.
+  std::vector<bool> counted_components;
   // Testing mode: every step is h_initial (the last one shortened to land on t_end), no error
   // control and no rejection. Used to measure the order of each method.
   bool fixed_step = false;

@@ -160,6 +160,14 @@ IntegratorSettings integrator_settings(const Model& m) {
   s.h_max = m.sim.h_max;
   s.rtol = m.sim.rtol;
   s.atol = m.sim.atol;
+  // The absorber's stroke and the belts' slides enter the error test only where they are states
+  // of this problem; otherwise they stay zero and would dilute the RMS norm (error_norm.hpp).
+  s.counted_components.assign(kStateSize, true);
+  for (int i = 0; i < kSeatStateSize; ++i)
+    s.counted_components[static_cast<std::size_t>(kSeatStateOffset + i)] = m.seat_structure.absorber.present;
+  for (int i = 0; i < kRestraintSlideSize; ++i)
+    s.counted_components[static_cast<std::size_t>(kRestraintStateOffset + i)] =
+        m.has_restraint && m.restraint.integrated_sliding;
   return s;
 }
 
