@@ -13,10 +13,9 @@ description: >-
   ahead at 31 in pitch, ideal 16 g / 44 ft/s triangle, 10 deg yaw to the right.
 simulation:
   # The head strike is over by about 0.17 s (it starts at 0.12 s). The run stops at 0.18 s: later,
-  # in the rebound, a foot that has swung forward under the seat ahead rises into the bounded
-  # seat-back plane from below its lower edge, 0.3 m deep at once, and the run goes unstable (a
-  # bounded plane is a half-space over its rectangle; README "Known limits"). Nothing after
-  # 0.18 s bears on the strike.
+  # in the rebound, it ends with a step underflow at 0.21 s (head angular acceleration 1500
+  # rad/s^2; not diagnosed). Before the one-sided plane fix a foot rising into the seat-back plane
+  # from below its edge made it unstable at 0.19 s. Nothing after 0.18 s bears on the strike.
   duration: 0.18 s
   output_interval: 0.5 ms
   # Dormand-Prince as cami-sled (Adams-Moulton stops with a step underflow when the shoulder
