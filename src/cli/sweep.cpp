@@ -19,8 +19,8 @@
 namespace seatsim::cli {
 namespace {
 
-std::atomic<int> g_signal{0};
-extern "C" void on_sweep_signal(int sig) { g_signal.store(sig); }
+std::atomic<int> g_sweep_signal{0};
+extern "C" void on_sweep_signal(int sig) { g_sweep_signal.store(sig); }
 
 struct SweepArgs {
   std::string file, out_dir;
@@ -126,7 +126,7 @@ void run_sweep_command(const SweepArgs& a) {
   opt.jobs = a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
   opt.variant.keep_run = a.keep_runs;
   opt.variant.sweep_dir = dir;
-  opt.variant.interrupt = &g_signal;
+  opt.variant.interrupt = &g_sweep_signal;
   std::size_t done = spec.runs - todo.size();
   if (root && !a.quiet) {
     fmt::print(stderr, "sweep {}: {} runs, {} to do{}\n", spec.name, spec.runs, todo.size(),
@@ -147,7 +147,7 @@ void run_sweep_command(const SweepArgs& a) {
   }
   if (!root) return;
 
-  const int sig = g_signal.load();
+  const int sig = g_sweep_signal.load();
   try {
     write_sweep_outputs(spec, dir, sig ? "interrupted" : "completed");
   } catch (const std::exception& e) {
