@@ -4,8 +4,11 @@
 // row file (atomic write) and its share of rebuilding sweep.csv — against one cami-sled run.
 #include <benchmark/benchmark.h>
 
+#include <fstream>
+
 #include <filesystem>
 
+#include "sim/process_memory.hpp"
 #include "sim/compile_case.hpp"
 #include "sim/run.hpp"
 #include "sweep/sweep_result.hpp"
@@ -21,6 +24,7 @@ struct Fixture {
   std::filesystem::path dir = std::filesystem::temp_directory_path() / "seatsim_bench_sweep";
   nlohmann::ordered_json summary;
   Fixture() {
+    keep_freed_memory_for_reuse();  // as seatsim's main() does
     std::filesystem::remove_all(dir);
     summary = run_simulation(compile_model(parse_case(variant_case_yaml(spec, variants[0]), "bench"))).summary;
   }
@@ -47,9 +51,12 @@ void BM_SweepPerRunOverhead(benchmark::State& state) {
     flatten_json(f.summary, "", row.results);
     add_check_columns(f.summary, f.spec.rule, row.results);
     write_row(f.dir, row);
-    // Its share of the final sweep.csv: reading the row back and formatting its line.
-    const auto back = read_rows(f.dir, v.index + 1);
-    benchmark::DoNotOptimize(sweep_csv(columns, {back.back()}, 0));
+    // Its share of the final sweep.csv: reading its own row back (what read_rows does once per
+    // row at the end; reading every row so far here would grow with the iteration count) and
+    // formatting its line.
+    std::ifstream in(row_path(f.dir, v.index), std::ios::binary);
+    const SweepRow back = row_from_json(nlohmann::json::parse(in), "bench");
+    benchmark::DoNotOptimize(sweep_csv(columns, {back}, 0));
   }
 }
 BENCHMARK(BM_SweepPerRunOverhead)->Unit(benchmark::kMillisecond);

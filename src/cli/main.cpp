@@ -3,10 +3,12 @@
 
 #include <exception>
 
+#include "sim/process_memory.hpp"
 #include "cli/commands.hpp"
 #include "version.hpp"
 
 int main(int argc, char** argv) {
+  seatsim::keep_freed_memory_for_reuse();  // runs and sweeps reuse pages instead of faulting them in
   CLI::App app{"seatsim: aircraft seat, occupant and restraint crash simulation (after Laananen's SOM-LA)"};
   app.set_version_flag("--version", std::string("seatsim ") + seatsim::kVersion);
   app.require_subcommand(1);

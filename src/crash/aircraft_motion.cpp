@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace seatsim {
 namespace {
@@ -39,12 +40,35 @@ AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, 
     Vec3 w;
   };
   auto rotation = [](const Eigen::Vector4d& q) { return Quat(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix(); };
+  // Without angular motion (no angular tables, no initial rate: every 14 CFR xx.562 sled test)
+  // the attitude stays q0, so its rotation is built once and the quaternion is not integrated.
+  bool rotating = !m.initial_angular_velocity.isZero(0.0);
+  for (const Table& tb : m.angular_tables)
+    for (double y : tb.y) rotating = rotating || y != 0.0;
+  const Quat q_fixed = Quat(m.initial_attitude).normalized();
+  const Mat3 fixed_rotation = q_fixed.toRotationMatrix();
+  // RK4's second and third stages sample the pulse at the same time: evaluate it once.
+  double cached_t = std::numeric_limits<double>::quiet_NaN();
+  Vec3 cached_a = Vec3::Zero();
+  auto linear_acceleration = [&](double t) {
+    if (t != cached_t) {
+      cached_t = t;
+      cached_a = aircraft_linear_acceleration(m, t);
+    }
+    return cached_a;
+  };
   auto deriv = [&](double t, const S& s) {
     S d;
     d.p = s.v;
-    d.v = rotation(s.q) * aircraft_linear_acceleration(m, t);
-    d.q = quat_rate(s.q, s.w);
-    d.w = aircraft_angular_acceleration(m, t);
+    if (rotating) {
+      d.v = rotation(s.q) * linear_acceleration(t);
+      d.q = quat_rate(s.q, s.w);
+      d.w = aircraft_angular_acceleration(m, t);
+    } else {
+      d.v = fixed_rotation * linear_acceleration(t);
+      d.q.setZero();
+      d.w.setZero();
+    }
     return d;
   };
   auto axpy = [](const S& s, double h, const S& d) {
@@ -53,26 +77,36 @@ AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, 
   const std::size_t n = static_cast<std::size_t>(std::ceil(t_end / dt - 1e-9)) + 1;
   AircraftTrajectory tr;
   tr.dt = dt;
+  // Reserved up front: a 0.2 s case at 10 us is 20 001 points per column, and growing six
+  // columns by doubling was a third of a sweep run's set-up time (bench_sweep_overhead).
   tr.t.reserve(n);
+  tr.position.reserve(n);
+  tr.velocity.reserve(n);
+  tr.acceleration.reserve(n);
+  tr.attitude.reserve(n);
+  tr.body_rate.reserve(n);
   const Quat q0(m.initial_attitude);
   S s{Vec3::Zero(), m.initial_attitude * m.initial_velocity, Eigen::Vector4d(q0.w(), q0.x(), q0.y(), q0.z()),
       m.initial_angular_velocity};
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) * dt;
-    const Quat q = Quat(s.q[0], s.q[1], s.q[2], s.q[3]).normalized();
+    const Quat q = rotating ? Quat(s.q[0], s.q[1], s.q[2], s.q[3]).normalized() : q_fixed;
+    // The first RK4 stage is the derivative at the tabulated point: its v' is the inertial
+    // acceleration stored there (the same operations, so the same bits).
+    const S k1 = deriv(t, s);
     tr.t.push_back(t);
     tr.position.push_back(s.p);
     tr.velocity.push_back(s.v);
-    tr.acceleration.push_back(q.toRotationMatrix() * aircraft_linear_acceleration(m, t));
+    tr.acceleration.push_back(k1.v);
     tr.attitude.push_back(q);
     tr.body_rate.push_back(s.w);
     if (i + 1 == n) break;
-    const S k1 = deriv(t, s);
     const S k2 = deriv(t + 0.5 * dt, axpy(s, 0.5 * dt, k1));
     const S k3 = deriv(t + 0.5 * dt, axpy(s, 0.5 * dt, k2));
     const S k4 = deriv(t + dt, axpy(s, dt, k3));
     s.p += dt / 6.0 * (k1.p + 2.0 * k2.p + 2.0 * k3.p + k4.p);
     s.v += dt / 6.0 * (k1.v + 2.0 * k2.v + 2.0 * k3.v + k4.v);
+    if (!rotating) continue;
     s.q += dt / 6.0 * (k1.q + 2.0 * k2.q + 2.0 * k3.q + k4.q);
     s.q.normalize();
     s.w += dt / 6.0 * (k1.w + 2.0 * k2.w + 2.0 * k3.w + k4.w);
