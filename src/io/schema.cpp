@@ -564,10 +564,11 @@ Field restraint_section() {
           bounded(quantity("preload", dim::kForce, "0 N", "Preload of each section instead of slack."), 0.0, 5000.0),
           choice("sliding", {"accepted_step", "integrated"}, "accepted_step",
                  "How belts slide over the body and the latch plate over the pelvis: accepted_step, a quasi-static "
-                 "slide after each accepted step; integrated, slide states in the ODE with a regularised Coulomb "
-                 "law (docs/restraint.md §5; stiffer, about 8x the steps on cami-sled)."),
-          bounded(quantity("slide_relaxation_time", dim::kTime, "0.5 ms",
-                           "Relaxation time of the regularised friction law (sliding: integrated)."),
+                 "slide after each accepted step, outside the error control; integrated, slide states in the ODE "
+                 "with a regularised Coulomb law (docs/restraint.md §5)."),
+          bounded(quantity("slide_relaxation_time", dim::kTime, "0.1 ms",
+                           "Relaxation time of the regularised friction law (sliding: integrated); the slide lags "
+                           "its Coulomb limit by about this time."),
                   1e-5, 0.1),
           section("reel", "Inertia reels (retractors) at the shoulder-strap anchors, beyond the paper: unlocked, a "
                   "reel keeps its strap taut at the retraction force and pays out freely; it locks when the payout "

@@ -456,7 +456,15 @@ void compute_slide_rates(const RestraintModel& m, const RestraintState& s, const
     // restoring (a non-convex spot), and a tenth of it bounds the slide speed.
     const double d = (f.application_point - p - (f.application_point - p).dot(a) * a).norm();
     const double k_geo = f.body_force.norm() * d / e.semi_axes.minCoeff();
-    const double k = std::max(-(g1 - g0) / dphi, 0.1 * k_geo);
+    // And an absolute floor, 1000 N/rad (the geometric stiffness of a belt carrying ~300 N in
+    // cami-sled's geometry): as a belt goes slack its excess and its stiffness both vanish, and
+    // their ratio, the slide rate, used to stay finite (~100 m/s at the contact) and then drop to
+    // 0 when the belt lost contact. That jump in the right-hand side is what the error control
+    // could not pass (Adams-Moulton's step underflow on cami-sled). With the floor the rate goes
+    // to 0 with the excess, continuously; it only slows (never stiffens) the slide of a nearly
+    // slack belt, whose position carries almost no load.
+    constexpr double kMinSlideStiffness = 1000.0;  // N/rad
+    const double k = std::max({-(g1 - g0) / dphi, 0.1 * k_geo, kMinSlideStiffness});
     if (!(k > 0.0)) continue;
     const double rate = floor_factor * excess / (tau * k);  // rad/s
     out.slide_rate.segment<3>(3 * i) = body.rotation.transpose() * (rate * a.cross(c - p));

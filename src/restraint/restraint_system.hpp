@@ -77,16 +77,19 @@ struct RestraintModel {
   // Relaxation time of the regularised friction law for sliding (belt over the body, latch plate
   // over the pelvis), s: beyond the friction limit the slide rate is the excess force over
   // (tau x the stiffness that resists the slide), so the excess decays as exp(-t / tau).
-  // Assumption restraint.slide_regularisation: 0.5 ms is 1/20 of the ~10 ms rise of the belt
-  // loads in a 21 g sled pulse (so the belt follows its Coulomb limit closely: at 1 m/s of slide
-  // the friction force exceeds mu N by about tau v / r = 0.5 % of the load, r ~ 0.1 m) and
-  // above the explicit integrators' ~0.2 ms steps there (stable for h < ~3 tau).
-  double slide_relaxation_time = 5e-4;
+  // Assumption restraint.sliding_lag: 0.1 ms. The law lags the Coulomb limit by an excess of about
+  // tau k v (k the stiffness resisting the slide, v its speed): on cami-sled the latch plate slides
+  // at ~4 m/s against k ~ 6e5 N/m, so at 0.5 ms (the first choice) it lagged by ~1.2 kN and the
+  // head peak came out 22 % under the tau -> 0 answer (the quasi-static slide at accepted steps);
+  // at 0.1 ms the peaks are within ~1-5 % of it (docs/validation.md, Numerical convergence).
+  // Explicit integrators stay stable for h < ~3 tau, above cami-sled's ~30 us mean step.
+  double slide_relaxation_time = 1e-4;
   // true (case: restraint.sliding: integrated): sliding is integrated by the regularised law
-  // above (slide_rate). false (default, accepted_step): the earlier scheme, a quasi-static slide
-  // at each accepted step (relax_restraint_positions, called by the run's accept step). Not the
-  // default yet: about 8x the steps on cami-sled, and it moves the case's peaks by up to 30 %
-  // (docs/restraint.md §10), which the lead should judge first.
+  // above (slide_rate), so the error control sees it. false (default, accepted_step): a
+  // quasi-static slide at each accepted step (relax_restraint_positions, called by the run's
+  // accept step), outside the error control. Not the default yet: the accepted-step latch plate
+  // is glued by a failed Newton solve on cami-sled, and un-gluing it moves every belted case's
+  // figures (docs/restraint.md §10), which the lead should judge first.
   bool integrated_sliding = false;
   int buckle_max_iterations = 12;          // Newton cap per evaluation
   // N, force residual accepted at the buckle, plus 1e-6 x the sum of tensions: 0.01 N is far below

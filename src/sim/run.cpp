@@ -168,6 +168,18 @@ IntegratorSettings integrator_settings(const Model& m) {
   for (int i = 0; i < kRestraintSlideSize; ++i)
     s.counted_components[static_cast<std::size_t>(kRestraintStateOffset + i)] =
         m.has_restraint && m.restraint.integrated_sliding;
+  // Slide states (integrated sliding): absolute tolerance 100 x atol (1 um at the default 1e-8 m).
+  // They are displacements of a few mm to cm, so atol + rtol |y| made them the tightest states
+  // of the run: on cami-sled the latch plate's and lap belts' slides were the largest term of
+  // the error norm in ~85 % of the rejected steps. 1 um of belt position is far below the mm a
+  // belt load depends on; cami-sled's peaks move <= 1 % with it (tau = 0.1 ms), the steps drop 3x
+  // (docs/validation.md, Numerical convergence).
+  if (m.has_restraint && m.restraint.integrated_sliding) {
+    constexpr double kSlideAtolFactor = 100.0;
+    s.atol_components.assign(kStateSize, s.atol);
+    for (int i = 0; i < kRestraintSlideSize; ++i)
+      s.atol_components[static_cast<std::size_t>(kRestraintStateOffset + i)] = kSlideAtolFactor * s.atol;
+  }
   return s;
 }
 

@@ -1,6 +1,6 @@
-// Belt sliding as an integrated state (docs/restraint.md §5, restraint.sliding: integrated): the
-// regularised law settles where the quasi-static condition holds. (Tests of the friction-limited
-// stop and of the latch plate's slide are not written yet: docs/restraint.md §10.)
+// Belt and latch-plate sliding (docs/restraint.md §5): both schemes, the integrated regularised law
+// (restraint.sliding: integrated) and the quasi-static slide at accepted steps (the default,
+// relax_restraint_positions), must settle where the quasi-static Coulomb condition holds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,6 +26,7 @@ struct Lap {
     m.asis_point = default_asis_point(m.pelvis_surface);
     m.buckle_friction = buckle_mu;
     m.integrated_sliding = true;
+    m.slide_relaxation_time = 5e-4;  // s; the settle's step is tau / 20
     in.anchor_position[0] = Vec3(-0.10, 0.20, -0.13);
     in.anchor_position[1] = Vec3(-0.10, -0.20, -0.13);
     in.upper_torso.position = Vec3(0.0, 0.0, 0.5);
@@ -55,17 +56,32 @@ struct Lap {
     set_restraint_slide(m, s, RestraintSlide::Zero());
     s.buckle_origin = s.buckle_on_pelvis_at;
   }
+  // The accepted-step scheme with the body held still: evaluate, commit, slide, `passes` times.
+  RestraintForces settle_at_accepted_steps(int passes = 50) {
+    RestraintForces f;
+    for (int k = 0; k < passes; ++k) {
+      compute_restraint_forces(m, s, in, f);
+      commit_restraint_state(m, s, in, f, 0.0, 1e-4);
+      relax_restraint_positions(m, s, in, f);
+    }
+    compute_restraint_forces(m, s, in, f);
+    return f;
+  }
   // Integrates the slide rates with the body held still (forward Euler, h = tau / 20) until they
   // vanish; returns the final evaluation.
-  RestraintForces settle(int max_steps = 200000) {
+  // hold_plate: the latch plate's slide is held at 0 (it is pulled tangentially, with no normal
+  // load to hold it: the lap halves leave it along the surface, so a free plate takes the belts
+  // with it round the pelvis until they go slack; docs/restraint.md §10).
+  RestraintForces settle(int max_steps = 200000, bool hold_plate = false) {
     RestraintSlide y = RestraintSlide::Zero();
     RestraintForces f;
     const double h = m.slide_relaxation_time / 20.0;
     for (int k = 0; k < max_steps; ++k) {
       set_restraint_slide(m, s, y);
       compute_restraint_forces(m, s, in, f);
-      if (f.slide_rate.norm() * h < 1e-12) break;
+      if ((hold_plate ? f.slide_rate.head<kBuckleSlideOffset>().norm() : f.slide_rate.norm()) * h < 1e-12) break;
       y += h * f.slide_rate;
+      if (hold_plate) y.segment<3>(kBuckleSlideOffset).setZero();
     }
     return f;
   }
@@ -77,7 +93,8 @@ TEST(SlideLaw, FrictionlessBeltSettlesOnTheLeastLengthPlane) {
   Lap lap(0.0, 1.0, 0.02);
   const RestraintForces f0 = [&] { RestraintForces f; compute_restraint_forces(lap.m, lap.s, lap.in, f); return f; }();
   ASSERT_GT(f0.slide_rate.head<6>().norm(), 0.0);  // placed off its rest plane: it slides
-  const RestraintForces f = lap.settle();
+  const RestraintForces f = lap.settle(200000, true);
+  ASSERT_GT(std::min(f.sections[0].tension_buckle, f.sections[1].tension_buckle), 1000.0);
   EXPECT_LT(f.slide_rate.head<6>().norm(), 1e-6);
   for (int i = 0; i < 2; ++i) {
     const BeltSectionModel& sm = lap.m.sections[i];
@@ -86,11 +103,62 @@ TEST(SlideLaw, FrictionlessBeltSettlesOnTheLeastLengthPlane) {
     const double l = wrap_belt(lap.m.pelvis_surface, lap.in.pelvis, p, f.buckle_position, c).length;
     const Vec3 least = slide_belt_frictionless(lap.m.pelvis_surface, lap.in.pelvis, p, f.buckle_position, c).contact;
     const double l_min = wrap_belt(lap.m.pelvis_surface, lap.in.pelvis, p, f.buckle_position, least).length;
-    // 10 um: the zero-across-load plane of the application-point rule is the stationary plane of
+    // 20 um (the plate held at its start): the zero-across-load plane of the application-point rule is the stationary plane of
     // the planar path only to first order (a 1e-3 rad offset costs ~1e-6 m of length).
-    EXPECT_NEAR(l, l_min, 1e-5) << "section " << i;
+    EXPECT_NEAR(l, l_min, 2e-5) << "section " << i;
     EXPECT_LT(l, wrap_belt(lap.m.pelvis_surface, lap.in.pelvis, p, f0.buckle_position,
                            lap.s.sections[i].contact_origin).length - 1e-5);
+  }
+}
+
+
+// Tangential pull on the latch plate beyond mu N (N) and its pressing load N, at an evaluation.
+double plate_excess(const Lap& lap, const RestraintForces& f, double* normal) {
+  const Vec3 pull = -f.buckle_contact_force;
+  const Vec3 n = ellipsoid_normal(lap.m.pelvis_surface, lap.in.pelvis, f.buckle_position);
+  *normal = -pull.dot(n);
+  return (pull - pull.dot(n) * n).norm() - lap.m.buckle_friction * std::max(*normal, 0.0);
+}
+
+// A latch plate on a lap belt whose anchors lie in the pelvis ellipsoid's mid-height plane, one
+// of them further aft: by symmetry about that plane the belts stay in it (the equator, a
+// least-length path), and the plate slides along it until the two lap halves pull on it equally.
+// Closed form for a plate running freely on the webbing (no normal load holds it: both halves
+// leave it along the surface): equal tensions on both sides of it, whatever the anchors. Both
+// schemes must reach it. (The accepted-step scheme passes here, where the frictionless
+// free-buckle Newton solve it slides toward converges; on cami-sled that solve fails at 1204 of
+// 1209 accepted steps and the plate stays where it is: docs/restraint.md §10.)
+TEST(SlideLaw, LatchPlateEqualisesTheLapTensionsInBothSchemes) {
+  for (const bool integrated : {true, false}) {
+    Lap lap(0.0, 0.3, 0.0);
+    lap.m.integrated_sliding = integrated;
+    // Taller than deep (z semi-axis 0.16 > x 0.12), so the mid-height plane is the stable
+    // least-length plane of the belts (with the data.md pelvis, 0.11 < 0.12, it is a maximum and
+    // the belts slide off it).
+    lap.m.pelvis_surface.semi_axes = Vec3(0.12, 0.185, 0.16);
+    lap.in.anchor_position[0] = Vec3(-0.10, 0.20, 0.0);
+    lap.in.anchor_position[1] = Vec3(-0.16, -0.20, 0.0);
+    // Plate on the equator, 2 cm left of the mid-plane; belts fitted 1 cm (left) and 3 cm (right)
+    // short of their paths: 1 and 3 kN.
+    const double y0 = 0.02;
+    lap.s.buckle_on_pelvis_at = Vec3(0.12 * std::sqrt(1.0 - (y0 / 0.185) * (y0 / 0.185)), y0, 0.0);
+    lap.s.buckle_position = lap.s.buckle_on_pelvis_at;
+    for (int i = 0; i < 2; ++i) {
+      lap.s.sections[i].contact = Vec3(0.10, i == 0 ? 0.09 : -0.09, 0.0);
+      lap.m.sections[i].webbing.free_length = section_path_length(lap.m, lap.s, lap.in, i) - (i == 0 ? 0.01 : 0.03);
+    }
+    reset_restraint_slide_origin(lap.s);
+    set_restraint_slide(lap.m, lap.s, RestraintSlide::Zero());
+    lap.s.buckle_origin = lap.s.buckle_on_pelvis_at;
+    const RestraintForces f0 = [&] { RestraintForces f; compute_restraint_forces(lap.m, lap.s, lap.in, f); return f; }();
+    const double t0l = f0.sections[0].tension_buckle, t0r = f0.sections[1].tension_buckle;
+    ASSERT_GT(std::abs(t0l - t0r), 0.05 * (t0l + t0r)) << "the fixture must start unbalanced";
+    const RestraintForces f = integrated ? lap.settle() : lap.settle_at_accepted_steps();
+    const double tl = f.sections[0].tension_buckle, tr = f.sections[1].tension_buckle;
+    ASSERT_GT(std::min(tl, tr), 500.0) << "belts must stay taut (integrated " << integrated << ")";
+    EXPECT_NEAR(tl / tr, 1.0, 0.01) << "integrated " << integrated << ": " << tl << " vs " << tr << " N";
+    EXPECT_NEAR(lap.s.buckle_on_pelvis_at.z(), 0.0, 1e-4) << "stays in the plane of symmetry";
+    EXPECT_LT(lap.s.buckle_on_pelvis_at.y(), y0 - 1e-3) << "it slid (integrated " << integrated << ")";
   }
 }
 
