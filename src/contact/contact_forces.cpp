@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <limits>
 
+#include "contact/contact_broad_phase.hpp"
 #include "contact/contact_events.hpp"
 
 namespace seatsim {
@@ -23,40 +23,6 @@ void compute_surface_motions(const ContactModel& m, std::span<const RigidMotion>
 }
 
 namespace {
-
-// Broad phase: the clearance of every surface's bounding sphere from every plane,
-// n.(c - q) - R, over contiguous arrays (vectorisable); +inf for planes not yet deployed.
-// `all_planes` (commit): planes not yet deployed are measured too, so that a surface already
-// past an inflatable restraint's face when it deploys is known to be behind it.
-void compute_clearances(const ContactModel& m, ContactState& s, double t, const ContactInputs& in, bool all_planes) {
-  const std::size_t ns = m.surfaces.size();
-  for (std::size_t j = 0; j < ns; ++j) {
-    const Vec3& c = in.surfaces[j].position;
-    s.surface_x[j] = c.x();
-    s.surface_y[j] = c.y();
-    s.surface_z[j] = c.z();
-  }
-  for (std::size_t i = 0; i < m.planes.size(); ++i) {
-    const ContactPlane& plane = m.planes[i];
-    double* row = s.clearance.data() + i * ns;
-    if (t < plane.active_from && !all_planes) {
-      std::fill(row, row + ns, std::numeric_limits<double>::infinity());
-      continue;
-    }
-    // Only the normal and offset here: n = R n_l and n.q = n.o + n_l.q_l (rotation keeps dot
-    // products); the full world plane is built for the planes that have candidates.
-    const RigidMotion& f = in.frames[static_cast<std::size_t>(plane.frame)];
-    const Vec3 n = f.rotation * plane.plane.normal;
-    s.plane_normal[i] = n;
-    s.plane_ready[i] = 0;
-    const double nx = n.x(), ny = n.y(), nz = n.z(), h = n.dot(f.position) + s.plane_local_offset[i];
-    const double* x = s.surface_x.data();
-    const double* y = s.surface_y.data();
-    const double* z = s.surface_z.data();
-    const double* radius = s.surface_radius.data();
-    for (std::size_t j = 0; j < ns; ++j) row[j] = nx * x[j] + ny * y[j] + nz * z[j] - h - radius[j];
-  }
-}
 
 // What the narrow phase found of a pair's surface against its plane (ContactState::geometry).
 enum PairGeometry : std::uint8_t {
@@ -120,25 +86,17 @@ PairGeometry compute_pair_result(const ContactModel& m, ContactState& s, std::si
 }
 
 // All pairs: broad phase, then the narrow phase for the candidates; keeps the list of touching
-// pairs so that only they are written. `commit`: also measures undeployed planes and stores every
-// pair's geometry in s.geometry (for the side bookkeeping of commit_contacts).
+// pairs (ascending pair index, the order their forces are summed in) so that only they are
+// written. `commit`: also measures undeployed planes and stores every pair's geometry in
+// s.geometry (for the side bookkeeping of commit_contacts).
 void compute_pair_results(const ContactModel& m, ContactState& s, double t, const ContactInputs& in, bool commit) {
   assert(in.surfaces.size() >= m.surfaces.size() && in.segments.size() >= static_cast<std::size_t>(m.segment_count));
   for (std::size_t i = 0; i < s.touching_count; ++i) s.results[s.touching[i]].in_contact = false;
   s.touching_count = 0;
-  compute_clearances(m, s, t, in, commit);
-  const double* clearance = s.clearance.data();
-  const std::uint32_t* cell = s.pair_cell.data();
-  const std::size_t np = m.pairs.size();
   if (commit) std::fill(s.geometry.begin(), s.geometry.end(), std::uint8_t{kClear});
-  // Branch-free compaction of the candidates (most pairs are far apart; a branch per pair would
-  // mispredict at every candidate), then the narrow phase on the short list, in place.
+  // The candidates, grouped by plane; the narrow phase on the short list, in place.
   std::uint32_t* list = s.touching.data();
-  std::size_t candidates = 0;
-  for (std::size_t k = 0; k < np; ++k) {
-    list[candidates] = static_cast<std::uint32_t>(k);
-    candidates += clearance[cell[k]] < 0.0 ? 1 : 0;
-  }
+  const std::size_t candidates = find_candidate_pairs(m, s, t, in, commit);
   for (std::size_t i = 0; i < candidates; ++i) {
     const std::uint32_t k = list[i];
     const std::size_t pl = static_cast<std::size_t>(m.pairs[k].plane);
@@ -157,9 +115,20 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
       }
       s.plane_ready[pl] = 1;
     }
+    // The exact depth only for pairs that may touch: not surely in front of the plane, nor (in an
+    // evaluation; a commit records every crossing pair's geometry) wholly beyond an edge.
+    const auto sf = static_cast<std::size_t>(m.pairs[k].surface);
+    if (surely_apart(s.world_planes[pl], in.surfaces[sf], s.surface_form_axes2[sf], !commit)) continue;
     const PairGeometry g = compute_pair_result(m, s, k, t, in);
     if (commit) s.geometry[k] = g;
     if (s.results[k].in_contact) list[s.touching_count++] = k;
+  }
+  // Back to ascending pair index (insertion sort: a few pairs, already sorted within each plane).
+  for (std::size_t i = 1; i < s.touching_count; ++i) {
+    const std::uint32_t k = list[i];
+    std::size_t j = i;
+    for (; j > 0 && list[j - 1] > k; --j) list[j] = list[j - 1];
+    list[j] = k;
   }
 }
 

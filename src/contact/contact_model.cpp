@@ -118,11 +118,21 @@ ContactState make_contact_state(const ContactModel& m) {
   s.surface_z.assign(m.surfaces.size(), 0.0);
   s.surface_radius.resize(m.surfaces.size());
   for (std::size_t j = 0; j < m.surfaces.size(); ++j) s.surface_radius[j] = m.surfaces[j].bounding_radius;
-  s.clearance.assign(m.planes.size() * m.surfaces.size(), 0.0);
-  s.pair_cell.resize(m.pairs.size());
-  for (std::size_t k = 0; k < m.pairs.size(); ++k)
-    s.pair_cell[k] = static_cast<std::uint32_t>(m.pairs[k].plane) * static_cast<std::uint32_t>(m.surfaces.size()) +
-                     static_cast<std::uint32_t>(m.pairs[k].surface);
+  s.surface_form_axes2.resize(m.surfaces.size());
+  for (std::size_t j = 0; j < m.surfaces.size(); ++j) s.surface_form_axes2[j] = bounding_ellipsoid_axes2(m.surfaces[j].shape);
+  s.cell_test.assign(m.surfaces.size(), 0.0);
+  s.candidate_surfaces.assign(m.surfaces.size(), 0);
+  // The pairs of each plane x surface cell (counting sort: ascending pair index within a cell).
+  const std::size_t ns = m.surfaces.size();
+  const auto cell = [&](const ContactPair& p) {
+    return static_cast<std::size_t>(p.plane) * ns + static_cast<std::size_t>(p.surface);
+  };
+  s.cell_pair_begin.assign(m.planes.size() * ns + 1, 0);
+  for (const ContactPair& p : m.pairs) ++s.cell_pair_begin[cell(p) + 1];
+  for (std::size_t c = 0; c + 1 < s.cell_pair_begin.size(); ++c) s.cell_pair_begin[c + 1] += s.cell_pair_begin[c];
+  s.cell_pairs.resize(m.pairs.size());
+  std::vector<std::uint32_t> next(s.cell_pair_begin.begin(), s.cell_pair_begin.end() - 1);
+  for (std::size_t k = 0; k < m.pairs.size(); ++k) s.cell_pairs[next[cell(m.pairs[k])]++] = static_cast<std::uint32_t>(k);
   s.touching.assign(m.pairs.size(), 0);
   s.open_event.assign(m.pairs.size(), -1);
   s.events.reserve(m.event_capacity);

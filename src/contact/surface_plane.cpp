@@ -20,6 +20,16 @@ double bounding_radius(const SurfaceShape& s) {
   return 0.0;
 }
 
+Vec3 bounding_ellipsoid_axes2(const SurfaceShape& s) {
+  const Vec3 a2 = s.semi_axes.cwiseProduct(s.semi_axes);
+  switch (s.kind) {
+    case SurfaceKind::ellipsoid: return a2;
+    case SurfaceKind::sphere: return Vec3::Constant(a2.x());
+    case SurfaceKind::cylinder: return 2.0 * Vec3(a2.x(), a2.x(), a2.z());  // the rim corner (r, L) lies on it
+  }
+  return Vec3::Zero();
+}
+
 Plane to_world(const Plane& p, const RigidMotion& f) {
   Plane w = p;
   w.point = f.position + f.rotation * p.point;

@@ -23,6 +23,12 @@ SurfaceShape make_sphere(double radius);
 SurfaceShape make_cylinder(double radius, double half_length);
 // Radius of the smallest sphere about the centre that holds the surface (cheap rejection), m.
 double bounding_radius(const SurfaceShape&);
+// Squared semi-axes w (surface axes, m^2) of an ellipsoid about the centre that holds the surface:
+// the surface itself for an ellipsoid or sphere; for a cylinder of radius r and half-length L the
+// ellipsoid of semi-axes sqrt(2) r, sqrt(2) r, sqrt(2) L (on the cylinder rho^2/2r^2 + z^2/2L^2 <= 1).
+// Its support sqrt(d' R diag(w) R' d) bounds support_distance(d) from above, exactly for
+// ellipsoids and spheres: the broad phase of the all-pairs evaluation, without a square root.
+Vec3 bounding_ellipsoid_axes2(const SurfaceShape&);
 
 // Rigid motion of a body or of a plane's carrying frame, world frame: origin (m), rotation
 // local->world, velocity of the origin (m/s), angular velocity (rad/s, world axes).

@@ -1,0 +1,133 @@
+#include "contact/contact_broad_phase.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace seatsim {
+
+namespace contact_broad_phase {
+
+// Rounding margin of the tests, m: the narrow phase computes the depth in another order of
+// operations (differences ~1e-16 m at coordinates ~1 m, and an ellipsoid's support |A R'n| may
+// exceed its largest semi-axis by an ulp); 1 nm keeps the candidates a strict superset of the
+// pairs with depth > 0.
+constexpr double kMargin = 1e-9;
+
+// Surface centres and bounding radii as contiguous columns (x, y, z, r), for the row loops.
+struct Columns {
+  const double* x;
+  const double* y;
+  const double* z;
+  const double* r;
+};
+
+// row[j] = n.c_j - h - r_j: the bounding spheres' clearances from one plane (vectorised: the
+// restrict-qualified pointers spare the compiler its aliasing checks).
+void row_clearances(const Vec3& n, double h, const Columns& c, std::size_t ns, double* __restrict row) {
+  const double* __restrict x = c.x;
+  const double* __restrict y = c.y;
+  const double* __restrict z = c.z;
+  const double* __restrict r = c.r;
+  const double nx = n.x(), ny = n.y(), nz = n.z();
+  for (std::size_t j = 0; j < ns; ++j) row[j] = nx * x[j] + ny * y[j] + nz * z[j] - h - r[j];
+}
+
+// row[j] = max(row[j], |u.c_j - hu| - bu - r_j, |v.c_j - hv| - bv - r_j): beyond an edge of the
+// rectangle (half-extents bu, bv about the point where u.x = hu, v.x = hv) the sphere cannot touch.
+void row_edge_clearances(const Vec3& u, double hu, double bu, const Vec3& v, double hv, double bv, const Columns& c,
+                         std::size_t ns, double* __restrict row) {
+  const double* __restrict x = c.x;
+  const double* __restrict y = c.y;
+  const double* __restrict z = c.z;
+  const double* __restrict r = c.r;
+  const double ux = u.x(), uy = u.y(), uz = u.z(), vx = v.x(), vy = v.y(), vz = v.z();
+  for (std::size_t j = 0; j < ns; ++j) {
+    const double eu = std::abs(ux * x[j] + uy * y[j] + uz * z[j] - hu) - bu - r[j];
+    const double ev = std::abs(vx * x[j] + vy * y[j] + vz * z[j] - hv) - bv - r[j];
+    row[j] = std::max(row[j], std::max(eu, ev));
+  }
+}
+
+}  // namespace contact_broad_phase
+
+std::size_t find_candidate_pairs(const ContactModel& m, ContactState& s, double t, const ContactInputs& in, bool all_planes) {
+  using namespace contact_broad_phase;
+  const std::size_t ns = m.surfaces.size();
+  double* x = s.surface_x.data();
+  double* y = s.surface_y.data();
+  double* z = s.surface_z.data();
+  const double* radius = s.surface_radius.data();
+  // Surface centres, and the box that holds every surface's bounding sphere.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
+  for (std::size_t j = 0; j < ns; ++j) {
+    const Vec3& c = in.surfaces[j].position;
+    x[j] = c.x();
+    y[j] = c.y();
+    z[j] = c.z();
+    const Vec3 r = Vec3::Constant(radius[j]);
+    lo = lo.cwiseMin(c - r);
+    hi = hi.cwiseMax(c + r);
+  }
+  const Vec3 box_centre = 0.5 * (lo + hi), box_half = 0.5 * (hi - lo);
+  const Columns xyzr{x, y, z, radius};
+  double* row = s.cell_test.data();
+
+  std::uint32_t* list = s.touching.data();
+  std::size_t candidates = 0;
+  for (std::size_t i = 0; i < m.planes.size(); ++i) {
+    const ContactPlane& plane = m.planes[i];
+    s.plane_ready[i] = 0;
+    if (t < plane.active_from && !all_planes) continue;
+    // Only the normal and offset here: n = R n_l and n.q = n.o + n_l.q_l (rotation keeps dot
+    // products); the full world plane is built for the planes that have candidates.
+    const RigidMotion& f = in.frames[static_cast<std::size_t>(plane.frame)];
+    const Vec3 n = f.rotation * plane.plane.normal;
+    s.plane_normal[i] = n;
+    const double h = n.dot(f.position) + s.plane_local_offset[i];
+    // The whole occupant clear of the plane: the box's support along -n is |n|.half.
+    if (n.dot(box_centre) - h - n.cwiseAbs().dot(box_half) > kMargin) continue;
+    // Per surface: the bounding sphere's clearance n.(c - q) - R_bound (contiguous arrays, vectorised).
+    row_clearances(n, h + kMargin, xyzr, ns, row);
+    if (plane.plane.bounded && !all_planes) {
+      // Evaluation only (a commit records the geometry of every crossing pair, beyond the edges
+      // too): a bounding sphere wholly beyond an edge, |u.(c - q)| > half_u + R_bound, cannot
+      // touch. Kept branch-free as the larger of the three clearances.
+      const Plane& local = plane.plane;
+      const Vec3 u = f.rotation * local.axis_u, v = f.rotation * local.axis_v;
+      const double hu = u.dot(f.position) + local.axis_u.dot(local.point);
+      const double hv = v.dot(f.position) + local.axis_v.dot(local.point);
+      row_edge_clearances(u, hu, local.half_u + kMargin, v, hv, local.half_v + kMargin, xyzr, ns, row);
+    }
+    // Branch-free compaction of the candidate surfaces (most are far from most planes; a branch
+    // per surface would mispredict at every candidate), then their pairs with this plane.
+    std::uint32_t* near = s.candidate_surfaces.data();
+    std::size_t count = 0;
+    for (std::size_t j = 0; j < ns; ++j) {
+      near[count] = static_cast<std::uint32_t>(j);
+      count += row[j] < 0.0 ? 1 : 0;
+    }
+    const std::uint32_t* begin = s.cell_pair_begin.data() + i * ns;
+    for (std::size_t c = 0; c < count; ++c)
+      for (std::uint32_t e = begin[near[c]]; e < begin[near[c] + 1]; ++e) list[candidates++] = s.cell_pairs[e];
+  }
+  return candidates;
+}
+
+bool surely_apart(const Plane& w, const RigidMotion& surface, const Vec3& axes2, bool beyond_edges) {
+  using contact_broad_phase::kMargin;
+  const Vec3 offset = surface.position - w.point;
+  // Clear by e > 0 along a unit axis a when e^2 > a'R diag(axes2) R'a, the squared reach along a.
+  const auto clear = [&](const Vec3& axis, double e) {
+    if (!(e > 0.0)) return false;
+    const Vec3 local = surface.rotation.transpose() * axis;
+    return e * e > axes2.dot(local.cwiseProduct(local));
+  };
+  if (clear(w.normal, w.normal.dot(offset) - kMargin)) return true;
+  if (!beyond_edges || !w.bounded) return false;
+  return clear(w.axis_u, std::abs(w.axis_u.dot(offset)) - w.half_u - kMargin) ||
+         clear(w.axis_v, std::abs(w.axis_v.dot(offset)) - w.half_v - kMargin);
+}
+
+}  // namespace seatsim
