@@ -116,6 +116,9 @@ ContactState make_contact_state(const ContactModel& m) {
   s.surface_x.assign(m.surfaces.size(), 0.0);
   s.surface_y.assign(m.surfaces.size(), 0.0);
   s.surface_z.assign(m.surfaces.size(), 0.0);
+  s.surface_reach_x.assign(m.surfaces.size(), 0.0);
+  s.surface_reach_y.assign(m.surfaces.size(), 0.0);
+  s.surface_reach_z.assign(m.surfaces.size(), 0.0);
   s.surface_radius.resize(m.surfaces.size());
   for (std::size_t j = 0; j < m.surfaces.size(); ++j) s.surface_radius[j] = m.surfaces[j].bounding_radius;
   s.surface_form_axes2.resize(m.surfaces.size());
