@@ -48,8 +48,15 @@ struct Setup {
   }
 };
 
-void run(benchmark::State& state, double friction, double buckle_friction) {
+// stage = true: evaluated at the next step's input (the occupant 1 mm further on, as an
+// integrator stage sees it) from the last accepted state, so a free buckle has to iterate; false:
+// at the accepted input itself (a free buckle is then already in equilibrium: one pass).
+void run(benchmark::State& state, double friction, double buckle_friction, bool stage = false) {
   Setup w(friction, buckle_friction);
+  if (stage) {
+    w.in.pelvis.position.x() += 0.001;
+    w.in.upper_torso.position.x() += 0.001;
+  }
   RestraintForces f;
   for (auto _ : state) {
     compute_restraint_forces(w.m, w.s, w.in, f);
@@ -61,8 +68,12 @@ void run(benchmark::State& state, double friction, double buckle_friction) {
 
 void BM_LapDiagonalFrictionless(benchmark::State& state) { run(state, 0.0, 0.0); }
 void BM_LapDiagonalWithFriction(benchmark::State& state) { run(state, 0.3, 0.3); }
+void BM_LapDiagonalFrictionlessStage(benchmark::State& state) { run(state, 0.0, 0.0, true); }
+void BM_LapDiagonalWithFrictionStage(benchmark::State& state) { run(state, 0.3, 0.3, true); }
 BENCHMARK(BM_LapDiagonalFrictionless);
 BENCHMARK(BM_LapDiagonalWithFriction);
+BENCHMARK(BM_LapDiagonalFrictionlessStage);
+BENCHMARK(BM_LapDiagonalWithFrictionStage);
 
 }  // namespace
 }  // namespace seatsim

@@ -14,7 +14,202 @@ constexpr double kGlWeight[4] = {0.3478548451374538, 0.6521451548625461, 0.65214
 // error for torso ellipsoid aspect ratios up to 3 (checked in belt_wrap_test against 2000 panels).
 constexpr double kPanel = kPi / 4.0;
 
+// Arc length over [a, b] with cos(a), sin(a) given (composite 4-point Gauss-Legendre, panels of
+// at most kPanel). The nodes' cos/sin come by angle addition from the start, the half panel's and
+// the node offsets' from belt_small_angle_sincos: no libm trigonometric call (the hot loop).
+double arc_length_from(const BeltPath& path, double a, double ca, double sa, double b) {
+  if (!(b > a)) return 0.0;
+  const double uu = path.u.squaredNorm();
+  const double vv = path.v.squaredNorm();
+  const double uv = path.u.dot(path.v);
+  const int panels = std::max(1, static_cast<int>(std::ceil((b - a) / kPanel)));
+  const double h = (b - a) / panels;
+  double shh = 0.0, chh = 1.0;
+  belt_small_angle_sincos(0.5 * h, &shh, &chh);
+  const double ch = chh * chh - shh * shh, sh = 2.0 * shh * chh;
+  double cm = ca * chh - sa * shh, sm = sa * chh + ca * shh;  // first panel centre, a + h/2
+  double co[4], so[4];
+  for (int i = 0; i < 2; ++i) {
+    belt_small_angle_sincos(0.5 * h * kGlNode[i], &so[i], &co[i]);
+    co[3 - i] = co[i];
+    so[3 - i] = -so[i];
+  }
+  double sum = 0.0;
+  for (int k = 0; k < panels; ++k) {
+    for (int i = 0; i < 4; ++i) {
+      const double s = sm * co[i] + cm * so[i];
+      const double c = cm * co[i] - sm * so[i];
+      sum += kGlWeight[i] * std::sqrt(std::max(0.0, s * s * uu + c * c * vv + 2.0 * s * c * uv));
+    }
+    const double cn = cm * ch - sm * sh;
+    sm = sm * ch + cm * sh;
+    cm = cn;
+  }
+  return path.rho * 0.5 * h * sum;
+}
+
+// Tangent point on a circle of radius rho about O seen from an end at (x, y) = r (cos alpha,
+// sin alpha) from O: it lies at the angle alpha + g, cos g = rho / r (the right triangle O, end,
+// tangent point). Gives cos and sin of alpha + g by angle addition, with sin g =
+// sqrt((r - rho)(r + rho)) / r (well conditioned near tangency); an end on or inside the circle
+// (r <= rho) has no tangent: g = 0.
+void tangent_angle(double x, double y, double r, double rho, double* c, double* s) {
+  const double ca = r > 0.0 ? x / r : 1.0, sa = r > 0.0 ? y / r : 0.0;
+  const double cg = r > rho ? rho / r : 1.0;
+  const double sg = r > rho ? std::sqrt((r - rho) * (r + rho)) / r : 0.0;
+  *c = ca * cg - sa * sg;
+  *s = sa * cg + ca * sg;
+}
+
+// alpha + g of tangent_angle as a number, on the branch of atan2(y, x) + g, which lies in
+// (-pi, 3 pi / 2): with y >= 0 alpha is in [0, pi], so a negative atan2 of the sum means it
+// passed pi; with y < 0 alpha + g lies in (-pi, pi / 2) and atan2 has it.
+double tangent_angle_value(double y, double c, double s) {
+  double angle = belt_atan2(s, c);
+  if (!std::signbit(y) && angle < 0.0) angle += 2.0 * kPi;
+  return angle;
+}
+
+// The planar wrap of wrap_belt (only_if_line_cuts) and wrap_belt_toward.
+BeltPath wrap_planar(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p, const Vec3& q,
+                     const Vec3& side, bool only_if_line_cuts) {
+  BeltPath out;
+  const Vec3 pq = q - p;
+  const double lpq = pq.norm();
+  // Straight strand: the default when the plane misses the body or the line clears it.
+  out.length = lpq;
+  out.length_p = 0.5 * lpq;
+  out.straight_p = lpq;
+  out.dir_p = lpq > 0.0 ? Vec3(-pq / lpq) : Vec3::Zero();
+  out.dir_q = -out.dir_p;
+  out.lift_p = q;
+  out.lift_q = p;
+  out.application_point = 0.5 * (p + q);
+  if (!(lpq > 0.0)) return out;
+
+  // Affine image in which the ellipsoid is the unit sphere: x' = S^-1 R^T (x - c). Planes map to
+  // planes and tangency is preserved, so the tangent construction can be done on a circle.
+  const Mat3& r = body.rotation;
+  const Vec3 center = ellipsoid_center_world(e, body);
+  const Vec3& a = e.semi_axes;
+  Vec3 ps = (r.transpose() * (p - center)).cwiseQuotient(a);
+  Vec3 qs = (r.transpose() * (q - center)).cwiseQuotient(a);
+  if (only_if_line_cuts) {
+    // The belt lies on the body only where its straight line would cut into it. (A belt hanging
+    // over a body with both ends beyond it, its line clear, is not represented: for torso belts
+    // the anchor-buckle line always passes through the torso while the belt bears on it, and the
+    // rule cannot be fooled by a body far away.) Checked first: a clear line needs no wrap.
+    const Vec3 d = qs - ps;
+    const double t = std::clamp(-ps.dot(d) / d.squaredNorm(), 0.0, 1.0);
+    if (!((ps + t * d).norm() < 1.0)) return out;
+  }
+  // An end inside the body (a buckle pressed into the pelvis, a guide on the surface) is taken
+  // on the surface: the belt then leaves it tangentially and the path stays continuous as the end
+  // crosses the surface (a radial lift-off would turn the belt direction abruptly).
+  const double nps = ps.norm(), nqs = qs.norm();
+  if (nps < 1.0 && nps > 0.0) ps /= nps;
+  if (nqs < 1.0 && nqs > 0.0) qs /= nqs;
+  const Vec3 sides = (r.transpose() * side).cwiseQuotient(a);
+  const Vec3 ea = (qs - ps).normalized();
+  Vec3 ev = sides - sides.dot(ea) * ea;
+  const double evn = ev.norm();
+  if (!(evn > 1e-12)) return out;
+  ev /= evn;
+  const Vec3 n = ea.cross(ev);
+  const double h = n.dot(ps);
+  if (std::abs(h) >= 1.0) return out;  // the plane misses the ellipsoid
+  const double rho = std::sqrt(1.0 - h * h);
+  const Vec3 m = h * n;
+
+  // 2-D coordinates in the cut plane (u along PQ, v to the belt's side).
+  const double up = (ps - m).dot(ea), vp = (ps - m).dot(ev);
+  const double uq = (qs - m).dot(ea), vq = (qs - m).dot(ev);
+  // psi runs over the top (+v) from the -u end (psi = 0) to the +u end (psi = pi):
+  // psi_p = atan2(vp, -up) + g_p and psi_q = pi - (atan2(vq, uq) + g_q), g the tangent angles.
+  // Their cos and sin are algebraic (tangent_angle); one atan2 each gives the numbers.
+  const double rp = std::sqrt(up * up + vp * vp), rq = std::sqrt(uq * uq + vq * vq);
+  double cp = 1.0, sp = 0.0, cw = 1.0, sw = 0.0;
+  tangent_angle(-up, vp, rp, rho, &cp, &sp);
+  tangent_angle(uq, vq, rq, rho, &cw, &sw);
+  const double psi_p = tangent_angle_value(vp, cp, sp);
+  const double psi_q = kPi - tangent_angle_value(vq, cw, sw);
+  if (!(psi_q > psi_p)) return out;  // the straight line clears the body on this side
+
+  out.wrapped = true;
+  out.rho = rho;
+  out.psi_p = psi_p;
+  out.psi_q = psi_q;
+  out.cos_p = cp;
+  out.sin_p = sp;
+  out.cos_q = -cw;  // cos(pi - w)
+  out.sin_q = sw;   // sin(pi - w)
+  out.origin = center + r * m.cwiseProduct(a);
+  out.u = r * ea.cwiseProduct(a);
+  out.v = r * ev.cwiseProduct(a);
+  out.lift_p = belt_arc_point(out, BeltArcParameter{psi_p, out.cos_p, out.sin_p});
+  out.lift_q = belt_arc_point(out, BeltArcParameter{psi_q, out.cos_q, out.sin_q});
+  // Along the tangent dX/dpsi = rho (sin psi u + cos psi v) (rho > 0 drops out of the unit vectors).
+  out.dir_p = -Vec3(out.sin_p * out.u + out.cos_p * out.v).normalized();
+  out.dir_q = Vec3(out.sin_q * out.u + out.cos_q * out.v).normalized();
+  out.straight_p = (p - out.lift_p).norm();
+  out.straight_q = (q - out.lift_q).norm();
+  // Turning angle of the belt direction (-dir_p -> dir_q). An affine map keeps a turn below or
+  // above a half turn on the same side of it, so the sphere-image arc decides the branch.
+  const Vec3 t1 = -out.dir_p;
+  const double turn = belt_atan2(t1.cross(out.dir_q).norm(), t1.dot(out.dir_q));
+  out.wrap_angle = (psi_q - psi_p) > kPi ? 2.0 * kPi - turn : turn;
+  // Application point for equal tensions on both sides (the frictionless case).
+  const BeltArcParameter ap = belt_application(out, out.dir_p + out.dir_q);
+  out.psi_application = ap.psi;
+  out.cos_application = ap.c;
+  out.sin_application = ap.s;
+  out.application_point = belt_arc_point(out, ap);
+  // Outward normal there from its unit-sphere image x' (the gradient of |S^-1 x'|: R S^-1 x').
+  const Vec3 xs = m + rho * (-ap.c * ea + ap.s * ev);
+  const Vec3 g = r * xs.cwiseQuotient(a);
+  out.normal = g / g.norm();
+  const double arc_p = arc_length_from(out, psi_p, out.cos_p, out.sin_p, ap.psi);
+  const double arc_q = arc_length_from(out, ap.psi, ap.c, ap.s, psi_q);
+  out.length_p = out.straight_p + arc_p;
+  out.length = out.length_p + arc_q + out.straight_q;
+  return out;
+}
+
 }  // namespace
+
+double belt_atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  // Both zero (atan2's signed-zero conventions), infinities and NaN: libm.
+  if (!(ax > 0.0 || ay > 0.0) || !std::isfinite(ax + ay)) return std::atan2(y, x);
+  // t = min / max in [0, 1]; Cephes atan (S. L. Moshier, Cephes Mathematical Library, atan.c):
+  // above 0.66 reduced by atan t = pi/4 + atan((t - 1)/(t + 1)), then the rational
+  // r + r z P(z) / Q(z), z = r^2, relative error about 1e-16 on |r| <= 0.66. The quadrant is put
+  // back with pi/2 - a and pi - a, each with the rounding remainder of pi/2 (6.123e-17) added.
+  constexpr double kMoreBits = 6.123233995736765886130e-17;  // pi/2 - double(pi/2)
+  const bool swap = ay > ax;
+  const double t = swap ? ax / ay : ay / ax;
+  const bool big = t > 0.66;
+  const double r = big ? (t - 1.0) / (t + 1.0) : t;
+  const double z = r * r;
+  const double pz = (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z - 7.500855792314704667340e1) * z -
+                     1.228866684490136173410e2) * z - 6.485021904942025371773e1;
+  const double qz = ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) * z + 4.328810604912902668951e2) * z +
+                     4.853903996359136964868e2) * z + 1.945506571482613964425e2;
+  double a = r + r * z * pz / qz;
+  if (big) a = 0.25 * kPi + (a + 0.5 * kMoreBits);
+  if (swap) a = (0.5 * kPi - a) + kMoreBits;
+  if (x < 0.0) a = (kPi - a) + 2.0 * kMoreBits;
+  return std::signbit(y) ? -a : a;
+}
+
+void belt_small_angle_sincos(double x, double* sn, double* cs) {
+  const double x2 = x * x;
+  *sn = x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362880.0 +
+        x2 * (-1.0 / 39916800.0 + x2 * (1.0 / 6227020800.0)))))));
+  *cs = 1.0 + x2 * (-0.5 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40320.0 + x2 * (-1.0 / 3628800.0 +
+        x2 * (1.0 / 479001600.0 + x2 * (-1.0 / 87178291200.0)))))));
+}
+
 
 Vec3 ellipsoid_center_world(const BeltEllipsoid& e, const RestraintBodyMotion& body) {
   return body.position + body.rotation * e.center;
@@ -42,8 +237,13 @@ Vec3 ellipsoid_normal(const BeltEllipsoid& e, const RestraintBodyMotion& body, c
   return n > 0.0 ? Vec3(body.rotation * g / n) : Vec3(body.rotation.col(0));
 }
 
+
 Vec3 belt_arc_point(const BeltPath& path, double psi) {
   return path.origin + path.rho * (-std::cos(psi) * path.u + std::sin(psi) * path.v);
+}
+
+Vec3 belt_arc_point(const BeltPath& path, const BeltArcParameter& a) {
+  return path.origin + path.rho * (-a.c * path.u + a.s * path.v);
 }
 
 Vec3 belt_arc_tangent(const BeltPath& path, double psi) {
@@ -51,149 +251,49 @@ Vec3 belt_arc_tangent(const BeltPath& path, double psi) {
 }
 
 double belt_arc_length(const BeltPath& path, double a, double b) {
-  if (!(b > a)) return 0.0;
-  const double uu = path.u.squaredNorm();
-  const double vv = path.v.squaredNorm();
-  const double uv = path.u.dot(path.v);
-  const int panels = std::max(1, static_cast<int>(std::ceil((b - a) / kPanel)));
-  const double h = (b - a) / panels;
-  // sin/cos of the nodes by angle addition: panel centres advance by h, nodes sit at fixed
-  // offsets from them, so only 8 trigonometric calls per arc (this is the hot loop).
-  const double ch = std::cos(h), sh = std::sin(h);
-  double cm = std::cos(a + 0.5 * h), sm = std::sin(a + 0.5 * h);
-  double co[4], so[4];
-  for (int i = 0; i < 2; ++i) {
-    co[i] = std::cos(0.5 * h * kGlNode[i]);
-    so[i] = std::sin(0.5 * h * kGlNode[i]);
-    co[3 - i] = co[i];
-    so[3 - i] = -so[i];
-  }
-  double sum = 0.0;
-  for (int k = 0; k < panels; ++k) {
-    for (int i = 0; i < 4; ++i) {
-      const double s = sm * co[i] + cm * so[i];
-      const double c = cm * co[i] - sm * so[i];
-      sum += kGlWeight[i] * std::sqrt(std::max(0.0, s * s * uu + c * c * vv + 2.0 * s * c * uv));
-    }
-    const double cn = cm * ch - sm * sh;
-    sm = sm * ch + cm * sh;
-    cm = cn;
-  }
-  return path.rho * 0.5 * h * sum;
+  return arc_length_from(path, a, std::cos(a), std::sin(a), b);
 }
 
-double belt_application_parameter(const BeltPath& path, const Vec3& force) {
+BeltArcParameter belt_application(const BeltPath& path, const Vec3& force) {
   // X'(psi).F = rho (sin psi F.u + cos psi F.v) = 0 -> the in-plane normal is along F there.
   const double fu = force.dot(path.u);
   const double fv = force.dot(path.v);
-  double psi = std::atan2(-fv, fu);
+  BeltArcParameter a;
+  a.psi = belt_atan2(-fv, fu);
+  const double n = std::sqrt(fu * fu + fv * fv);
+  if (n > 0.0) {
+    a.c = fu / n;
+    a.s = -fv / n;
+  } else {  // no in-plane load: atan2's convention for the zeros decides
+    a.c = std::cos(a.psi);
+    a.s = std::sin(a.psi);
+  }
   // Of the two roots (psi, psi + pi) take the one where the outward radial direction opposes F
   // (the belt pushes into the body).
-  const Vec3 radial = -std::cos(psi) * path.u + std::sin(psi) * path.v;
-  if (radial.dot(force) > 0.0) psi += kPi;
-  // Bring it next to the arc interval and clamp into it.
+  const Vec3 radial = -a.c * path.u + a.s * path.v;
+  if (radial.dot(force) > 0.0) {
+    a.psi += kPi;
+    a.c = -a.c;
+    a.s = -a.s;
+  }
+  // Bring it next to the arc interval and clamp into it (with the ends' cos and sin).
   const double mid = 0.5 * (path.psi_p + path.psi_q);
-  psi -= 2.0 * kPi * std::round((psi - mid) / (2.0 * kPi));
-  return std::clamp(psi, path.psi_p, path.psi_q);
+  a.psi -= 2.0 * kPi * std::round((a.psi - mid) / (2.0 * kPi));
+  if (a.psi < path.psi_p) a = BeltArcParameter{path.psi_p, path.cos_p, path.sin_p};
+  else if (path.psi_q < a.psi) a = BeltArcParameter{path.psi_q, path.cos_q, path.sin_q};
+  return a;
 }
+
+double belt_application_parameter(const BeltPath& path, const Vec3& force) { return belt_application(path, force).psi; }
 
 BeltPath wrap_belt(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p, const Vec3& q,
                    const Vec3& c) {
-  BeltPath path = wrap_belt_toward(e, body, p, q, c - p);
-  if (!path.wrapped) return path;
-  // The belt lies on the body only where its straight line would cut into it. (A belt hanging
-  // over a body with both ends beyond it, its line clear, is not represented: for torso belts
-  // the anchor-buckle line always passes through the torso while the belt bears on it, and the
-  // rule cannot be fooled by a body far away.)
-  const Vec3 center = ellipsoid_center_world(e, body);
-  const Vec3& a = e.semi_axes;
-  auto image = [&](const Vec3& x) { return Vec3((body.rotation.transpose() * (x - center)).cwiseQuotient(a)); };
-  const Vec3 ps = image(p), qs = image(q);
-  const Vec3 d = qs - ps;
-  const double t = std::clamp(-ps.dot(d) / d.squaredNorm(), 0.0, 1.0);
-  if ((ps + t * d).norm() < 1.0) return path;
-  return wrap_belt_toward(e, body, p, q, Vec3::Zero());  // straight
+  return wrap_planar(e, body, p, q, c - p, true);
 }
 
 BeltPath wrap_belt_toward(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p, const Vec3& q,
                           const Vec3& side) {
-  BeltPath out;
-  const Vec3 pq = q - p;
-  const double lpq = pq.norm();
-  // Straight strand: the default when the plane misses the body or the line clears it.
-  out.length = lpq;
-  out.length_p = 0.5 * lpq;
-  out.straight_p = lpq;
-  out.dir_p = lpq > 0.0 ? Vec3(-pq / lpq) : Vec3::Zero();
-  out.dir_q = -out.dir_p;
-  out.lift_p = q;
-  out.lift_q = p;
-  out.application_point = 0.5 * (p + q);
-  if (!(lpq > 0.0)) return out;
-
-  // Affine image in which the ellipsoid is the unit sphere: x' = S^-1 R^T (x - c). Planes map to
-  // planes and tangency is preserved, so the tangent construction can be done on a circle.
-  const Mat3& r = body.rotation;
-  const Vec3 center = ellipsoid_center_world(e, body);
-  const Vec3& a = e.semi_axes;
-  Vec3 ps = (r.transpose() * (p - center)).cwiseQuotient(a);
-  Vec3 qs = (r.transpose() * (q - center)).cwiseQuotient(a);
-  // An end inside the body (a buckle pressed into the pelvis, a guide on the surface) is taken
-  // on the surface: the belt then leaves it tangentially and the path stays continuous as the end
-  // crosses the surface (a radial lift-off would turn the belt direction abruptly).
-  const double nps = ps.norm(), nqs = qs.norm();
-  if (nps < 1.0 && nps > 0.0) ps /= nps;
-  if (nqs < 1.0 && nqs > 0.0) qs /= nqs;
-  const Vec3 sides = (r.transpose() * side).cwiseQuotient(a);
-  const Vec3 ea = (qs - ps).normalized();
-  Vec3 ev = sides - sides.dot(ea) * ea;
-  const double evn = ev.norm();
-  if (!(evn > 1e-12)) return out;
-  ev /= evn;
-  const Vec3 n = ea.cross(ev);
-  const double h = n.dot(ps);
-  if (std::abs(h) >= 1.0) return out;  // the plane misses the ellipsoid
-  const double rho = std::sqrt(1.0 - h * h);
-  const Vec3 m = h * n;
-
-  // 2-D coordinates in the cut plane (u along PQ, v to the belt's side).
-  const double up = (ps - m).dot(ea), vp = (ps - m).dot(ev);
-  const double uq = (qs - m).dot(ea), vq = (qs - m).dot(ev);
-  // psi runs over the top (+v) from the -u end (psi = 0) to the +u end (psi = pi).
-  const double rp = std::hypot(up, vp), rq = std::hypot(uq, vq);
-  const double gp = rp > rho ? std::acos(rho / rp) : 0.0;  // end inside the cut circle: no tangent
-  const double gq = rq > rho ? std::acos(rho / rq) : 0.0;
-  const double psi_p = std::atan2(vp, -up) + gp;
-  const double psi_q = kPi - std::atan2(vq, uq) - gq;
-  if (!(psi_q > psi_p)) return out;  // the straight line clears the body on this side
-
-  out.wrapped = true;
-  out.rho = rho;
-  out.psi_p = psi_p;
-  out.psi_q = psi_q;
-  out.origin = center + r * m.cwiseProduct(a);
-  out.u = r * ea.cwiseProduct(a);
-  out.v = r * ev.cwiseProduct(a);
-  out.lift_p = belt_arc_point(out, psi_p);
-  out.lift_q = belt_arc_point(out, psi_q);
-  out.dir_p = -belt_arc_tangent(out, psi_p).normalized();
-  out.dir_q = belt_arc_tangent(out, psi_q).normalized();
-  out.straight_p = (p - out.lift_p).norm();
-  out.straight_q = (q - out.lift_q).norm();
-  // Turning angle of the belt direction (-dir_p -> dir_q). An affine map keeps a turn below or
-  // above a half turn on the same side of it, so the sphere-image arc decides the branch.
-  const Vec3 t1 = -out.dir_p;
-  const double turn = std::atan2(t1.cross(out.dir_q).norm(), t1.dot(out.dir_q));
-  out.wrap_angle = (psi_q - psi_p) > kPi ? 2.0 * kPi - turn : turn;
-  // Application point for equal tensions on both sides (the frictionless case).
-  out.psi_application = belt_application_parameter(out, out.dir_p + out.dir_q);
-  out.application_point = belt_arc_point(out, out.psi_application);
-  out.normal = ellipsoid_normal(e, body, out.application_point);
-  const double arc_p = belt_arc_length(out, psi_p, out.psi_application);
-  const double arc_q = belt_arc_length(out, out.psi_application, psi_q);
-  out.length_p = out.straight_p + arc_p;
-  out.length = out.length_p + arc_q + out.straight_q;
-  return out;
+  return wrap_planar(e, body, p, q, side, false);
 }
 
 }  // namespace seatsim

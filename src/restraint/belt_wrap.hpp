@@ -49,6 +49,18 @@ struct BeltPath {
   double psi_p = 0.0;          // rad, lift-off parameter on the P side
   double psi_q = 0.0;          // rad, lift-off parameter on the Q side (> psi_p when wrapped)
   double psi_application = 0.0;  // rad
+  // cos and sin of psi_p, psi_q and psi_application: the points are built from these (found
+  // algebraically, docs/restraint.md §2 "speed"), so no trigonometric call is needed for them.
+  double cos_p = 1.0, sin_p = 0.0;
+  double cos_q = 1.0, sin_q = 0.0;
+  double cos_application = 1.0, sin_application = 0.0;
+};
+
+// A parameter on the cut ellipse with its cosine and sine.
+struct BeltArcParameter {
+  double psi = 0.0;  // rad
+  double c = 1.0;    // cos(psi)
+  double s = 0.0;    // sin(psi)
 };
 
 // World centre of the ellipsoid for a segment pose.
@@ -66,16 +78,27 @@ BeltPath wrap_belt_toward(const BeltEllipsoid& e, const RestraintBodyMotion& bod
 
 // Point X(psi) and forward tangent dX/dpsi of the cut ellipse, world.
 Vec3 belt_arc_point(const BeltPath& path, double psi);
+Vec3 belt_arc_point(const BeltPath& path, const BeltArcParameter& a);  // from cos, sin: no trigonometry
 Vec3 belt_arc_tangent(const BeltPath& path, double psi);
 // Arc length of the cut ellipse between psi_a <= psi_b (composite 4-point Gauss-Legendre), m.
 double belt_arc_length(const BeltPath& path, double psi_a, double psi_b);
 // Parameter on the arc (clamped to [psi_p, psi_q]) where the in-plane normal is opposite to
 // `force` (the force the belt puts on the body): the paper's point of application.
 double belt_application_parameter(const BeltPath& path, const Vec3& force);
+// The same parameter with its cosine and sine (one atan2, no other trigonometric call).
+BeltArcParameter belt_application(const BeltPath& path, const Vec3& force);
 // Outward unit surface normal of the ellipsoid at world point x (x on or near the surface).
 Vec3 ellipsoid_normal(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& x);
 // Level-set value |S^-1 R^T (x - c)| - 1 (< 0 inside) and its world gradient.
 double ellipsoid_level(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& x, Vec3* gradient);
+// sin and cos of a small angle, |x| <= pi/8 (the arc-length rule's half panels and node offsets),
+// by their Taylor series to x^13 and x^14: the first terms left out, x^15/15! and x^16/16!, are
+// below 2e-18 relative there, under the rounding of the result (belt_wrap_speed_test checks it
+// against std::sin/std::cos). A tenth of the cost of a libm sincos call.
+void belt_small_angle_sincos(double x, double* sn, double* cs);
+// atan2(y, x) by Cephes' rational approximation (Moshier), within about 2 ulp of libm's (checked
+// in belt_wrap_speed_test), a third of its cost here; the wrap's angles use it.
+double belt_atan2(double y, double x);
 // Velocity of the material point of the segment at world point x, m/s.
 Vec3 body_point_velocity(const RestraintBodyMotion& body, const Vec3& x);
 

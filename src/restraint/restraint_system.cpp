@@ -199,9 +199,13 @@ void compute_section_forces(const BeltSectionModel& m, const BeltSectionState& s
   out.in_contact = path.wrapped && (t.t1 + t.t2) > 0.0;
   if (out.in_contact) {
     out.body_force = t.t1 * path.dir_p + t.t2 * path.dir_q;
-    out.application_point = t.t1 == t.t2 ? path.application_point
-                                         : belt_arc_point(path, belt_application_parameter(path, out.body_force));
-    out.contact_normal = ellipsoid_normal(surface, body, out.application_point);
+    if (t.t1 == t.t2) {  // the wrap's own (equal-tension) application point and normal
+      out.application_point = path.application_point;
+      out.contact_normal = path.normal;
+    } else {
+      out.application_point = belt_arc_point(path, belt_application(path, out.body_force));
+      out.contact_normal = ellipsoid_normal(surface, body, out.application_point);
+    }
     // Across the belt on the surface: the plane normal's tangential part (turning the plane
     // about PQ moves the belt this way).
     const Vec3 np = path.u.cross(path.v);
@@ -214,14 +218,15 @@ void compute_section_forces(const BeltSectionModel& m, const BeltSectionState& s
     out.application_point = path.wrapped ? path.application_point : contact;
     out.contact_normal = Vec3::Zero();
   }
+  if (straight_q != nullptr) *straight_q = path.wrapped ? path.straight_q : path.length;
+  if (stiffness == nullptr) return;
   // Stiffness dT/dL of the buckle side for the buckle Newton iteration (by a 1 um difference).
   constexpr double kDl = 1e-6;
   const double a2 = m.webbing.friction > 0.0 && path.wrapped ? std::max(m.webbing.free_length - t.split, 1e-9)
                                                               : m.webbing.free_length;
   const double dd = kDl * m.webbing.free_length / a2;
   const double dt2 = webbing_tension(m.webbing, s.webbing[1], t.d2 + dd, rate) - t.t2;
-  if (stiffness != nullptr) *stiffness = (m.reel.present && !s.reel.locked) ? 0.0 : std::max(0.0, dt2 / kDl);
-  if (straight_q != nullptr) *straight_q = path.wrapped ? path.straight_q : path.length;
+  *stiffness = (m.reel.present && !s.reel.locked) ? 0.0 : std::max(0.0, dt2 / kDl);
 }
 
 bool section_active(RestraintConfiguration c, int section) {
@@ -310,10 +315,13 @@ Vec3 sum_section_pulls(const RestraintModel& m, const RestraintState& s, const R
     }
     const BeltSectionModel& sm = m.sections[i];
     double k = 0.0, lq = 0.0;
+    const bool linearise = jacobian != nullptr;  // the stiffness difference only when asked for
     compute_section_forces(sm, s.sections[i], surface_of(m, sm.body), motion_of(in, sm.body),
-                           in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor], b, vb, f, &k, &lq);
+                           in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor], b, vb, f,
+                           linearise ? &k : nullptr, &lq);
     r += f.buckle_force;
     total += f.tension_buckle;
+    if (!linearise) continue;
     const double lb = f.buckle_force.norm();
     if (lb > 0.0 || k > 0.0) {
       const Vec3 e = lb > 0.0 ? Vec3(f.buckle_force / lb) : Vec3((f.lift_buckle - b).normalized());
