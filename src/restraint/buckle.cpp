@@ -35,4 +35,10 @@ Vec3 buckle_newton_step(const Vec3& r, const Mat3& j) {
   return a.partialPivLu().solve(-r);
 }
 
+void broyden_update(Mat3& j, const Vec3& step, const Vec3& dr) {
+  const double ss = step.squaredNorm();
+  if (!(ss > 0.0)) return;
+  j += (dr - j * step) * step.transpose() / ss;
+}
+
 }  // namespace seatsim

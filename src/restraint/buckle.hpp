@@ -30,4 +30,11 @@ Mat3 section_pull_jacobian(const Vec3& e, double tension, double stiffness, doub
 // every section is slack (J = 0): then r = 0 too and dB = 0.
 Vec3 buckle_newton_step(const Vec3& residual, const Mat3& jacobian);
 
+// Broyden's ("good") rank-one secant update of the iteration's Jacobian after a step dB that
+// changed the residual by dr: J += (dr - J dB) dB^T / (dB^T dB), so that J dB = dr afterwards
+// (Broyden 1965; Dennis & Schnabel, Numerical Methods for Unconstrained Optimization, §8.1). It
+// corrects what the per-section linearisation misses (the lift-off point and the belt plane
+// moving with B), which is what made the plain iteration converge only linearly.
+void broyden_update(Mat3& jacobian, const Vec3& step, const Vec3& residual_change);
+
 }  // namespace seatsim

@@ -337,10 +337,13 @@ Vec3 sum_section_pulls(const RestraintModel& m, const RestraintState& s, const R
 // the pelvis. Returns the contact force; updates b, iterations and convergence.
 BuckleContact solve_free_buckle(const RestraintModel& m, const RestraintState& s, const RestraintInput& in, Vec3& b,
                                 std::array<BeltSectionForces, kBeltSectionCount>& sections, int* iterations,
-                                bool* converged) {
+                                bool* converged, bool secant = true) {
   BuckleContact contact;
   *converged = false;
   int it = 0;
+  Mat3 jb = Mat3::Zero();  // the iteration's Jacobian: the linearisation, then Broyden updates
+  Vec3 r_last = Vec3::Zero(), step = Vec3::Zero();
+  bool in_contact_last = false;
   for (;; ++it) {
     Mat3 j;
     double sum_t = 0.0;
@@ -353,8 +356,15 @@ BuckleContact solve_free_buckle(const RestraintModel& m, const RestraintState& s
       break;
     }
     if (it + 1 >= m.buckle_max_iterations) break;
+    // Secant-corrected after the first step (docs/restraint.md §4); back to the linearisation when
+    // the contact switches (a kink the secant cannot learn) or the residual grew.
+    const bool in_contact = contact.penetration > 0.0;
+    if (!secant || it == 0 || in_contact != in_contact_last || r.norm() > r_last.norm()) jb = j;
+    else broyden_update(jb, step, r - r_last);
+    in_contact_last = in_contact;
+    r_last = r;
     // Newton step, capped at 2 cm so a poor linearisation cannot throw B through the body.
-    Vec3 step = buckle_newton_step(r, j);
+    step = buckle_newton_step(r, jb);
     const double n = step.norm();
     if (n > 0.02) step *= 0.02 / n;
     b += step;
@@ -612,7 +622,10 @@ void relax_buckle(const RestraintModel& m, RestraintState& s, const RestraintInp
   bool converged = false;
   RestraintState free_state = s;
   free_state.buckle_on_pelvis = false;
-  solve_free_buckle(m, free_state, in, bf, scratch, &iterations, &converged);
+  // The plain linearisation here: whether this search converges decides whether the plate slides
+  // (below), and the secant iteration converging more often changed cami-sled's peaks by up to
+  // 40 % (docs/restraint.md §4).
+  solve_free_buckle(m, free_state, in, bf, scratch, &iterations, &converged, false);
   if (!converged) return;  // no reliable place to slide to: it stays this pass
   bf = project_on_pelvis(m, in, bf);
   auto excess = [&](double t) {
