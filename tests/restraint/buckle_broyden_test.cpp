@@ -36,6 +36,10 @@ struct StageSetUp {
     m.upper_torso_surface.semi_axes = Vec3(0.125, 0.17, 0.23);  // data.md §4 [D]
     m.asis_point = default_asis_point(m.pelvis_surface);
     const ForceDeflectionCurve web = webbing_curve_from_strain({0.02, 0.04, 0.08}, {2780.0, 5560.0, 11120.0}, 1.0, 0.0);
+    // Eigen leaves a default-constructed Vec3 uninitialised, `{}` included: the anchors' velocities
+    // (and the unused A4) are set, or the rate terms read stack garbage and results vary run to run.
+    in.anchor_position.fill(Vec3::Zero());
+    in.anchor_velocity.fill(Vec3::Zero());
     in.anchor_position[0] = Vec3(-0.10, 0.22, -0.12);
     in.anchor_position[1] = Vec3(-0.10, -0.22, -0.12);
     in.anchor_position[2] = Vec3(-0.15, 0.20, 0.62);
@@ -69,7 +73,7 @@ TEST(BuckleBroyden, StageEquilibriumConvergesInFewIterationsAndBalances) {
   RestraintForces f;
   compute_restraint_forces(w.m, w.s, w.in, f);
   ASSERT_TRUE(f.buckle_converged);
-  // The linearisation alone took 7 to 9 here (bench_restraint_belts, before the secant update).
+  // The linearisation alone took 9 here (bench_restraint_belts, before the secant update).
   EXPECT_LE(f.buckle_iterations, 6);
   double tension = 0.0;
   for (int i = 0; i < 3; ++i) tension += f.sections[i].tension_buckle;
