@@ -19,6 +19,10 @@ struct Setup {
     m.buckle_friction = buckle_friction;
     // Polyester webbing, data.md §5.1 [D]: 8 % at 11.1 kN.
     const ForceDeflectionCurve web = webbing_curve_from_strain({0.02, 0.04, 0.08}, {2780.0, 5560.0, 11120.0}, 1.0, 0.0);
+    // Eigen leaves a default-constructed Vec3 uninitialised, `{}` included: the anchors' velocities
+    // (and the unused A4) are set, or the rate terms read stack garbage and results vary run to run.
+    in.anchor_position.fill(Vec3::Zero());
+    in.anchor_velocity.fill(Vec3::Zero());
     in.anchor_position[0] = Vec3(-0.10, 0.22, -0.12);
     in.anchor_position[1] = Vec3(-0.10, -0.22, -0.12);
     in.anchor_position[2] = Vec3(-0.15, 0.20, 0.62);
@@ -48,8 +52,15 @@ struct Setup {
   }
 };
 
-void run(benchmark::State& state, double friction, double buckle_friction) {
+// stage = true: evaluated at the next step's input (the occupant 1 mm further on, as an
+// integrator stage sees it) from the last accepted state, so a free buckle has to iterate; false:
+// at the accepted input itself (a free buckle is then already in equilibrium: one pass).
+void run(benchmark::State& state, double friction, double buckle_friction, bool stage = false) {
   Setup w(friction, buckle_friction);
+  if (stage) {
+    w.in.pelvis.position.x() += 0.001;
+    w.in.upper_torso.position.x() += 0.001;
+  }
   RestraintForces f;
   for (auto _ : state) {
     compute_restraint_forces(w.m, w.s, w.in, f);
@@ -61,8 +72,12 @@ void run(benchmark::State& state, double friction, double buckle_friction) {
 
 void BM_LapDiagonalFrictionless(benchmark::State& state) { run(state, 0.0, 0.0); }
 void BM_LapDiagonalWithFriction(benchmark::State& state) { run(state, 0.3, 0.3); }
+void BM_LapDiagonalFrictionlessStage(benchmark::State& state) { run(state, 0.0, 0.0, true); }
+void BM_LapDiagonalWithFrictionStage(benchmark::State& state) { run(state, 0.3, 0.3, true); }
 BENCHMARK(BM_LapDiagonalFrictionless);
 BENCHMARK(BM_LapDiagonalWithFriction);
+BENCHMARK(BM_LapDiagonalFrictionlessStage);
+BENCHMARK(BM_LapDiagonalWithFrictionStage);
 
 }  // namespace
 }  // namespace seatsim

@@ -199,9 +199,13 @@ void compute_section_forces(const BeltSectionModel& m, const BeltSectionState& s
   out.in_contact = path.wrapped && (t.t1 + t.t2) > 0.0;
   if (out.in_contact) {
     out.body_force = t.t1 * path.dir_p + t.t2 * path.dir_q;
-    out.application_point = t.t1 == t.t2 ? path.application_point
-                                         : belt_arc_point(path, belt_application_parameter(path, out.body_force));
-    out.contact_normal = ellipsoid_normal(surface, body, out.application_point);
+    if (t.t1 == t.t2) {  // the wrap's own (equal-tension) application point and normal
+      out.application_point = path.application_point;
+      out.contact_normal = path.normal;
+    } else {
+      out.application_point = belt_arc_point(path, belt_application(path, out.body_force));
+      out.contact_normal = ellipsoid_normal(surface, body, out.application_point);
+    }
     // Across the belt on the surface: the plane normal's tangential part (turning the plane
     // about PQ moves the belt this way).
     const Vec3 np = path.u.cross(path.v);
@@ -214,14 +218,15 @@ void compute_section_forces(const BeltSectionModel& m, const BeltSectionState& s
     out.application_point = path.wrapped ? path.application_point : contact;
     out.contact_normal = Vec3::Zero();
   }
+  if (straight_q != nullptr) *straight_q = path.wrapped ? path.straight_q : path.length;
+  if (stiffness == nullptr) return;
   // Stiffness dT/dL of the buckle side for the buckle Newton iteration (by a 1 um difference).
   constexpr double kDl = 1e-6;
   const double a2 = m.webbing.friction > 0.0 && path.wrapped ? std::max(m.webbing.free_length - t.split, 1e-9)
                                                               : m.webbing.free_length;
   const double dd = kDl * m.webbing.free_length / a2;
   const double dt2 = webbing_tension(m.webbing, s.webbing[1], t.d2 + dd, rate) - t.t2;
-  if (stiffness != nullptr) *stiffness = (m.reel.present && !s.reel.locked) ? 0.0 : std::max(0.0, dt2 / kDl);
-  if (straight_q != nullptr) *straight_q = path.wrapped ? path.straight_q : path.length;
+  *stiffness = (m.reel.present && !s.reel.locked) ? 0.0 : std::max(0.0, dt2 / kDl);
 }
 
 bool section_active(RestraintConfiguration c, int section) {
@@ -310,10 +315,13 @@ Vec3 sum_section_pulls(const RestraintModel& m, const RestraintState& s, const R
     }
     const BeltSectionModel& sm = m.sections[i];
     double k = 0.0, lq = 0.0;
+    const bool linearise = jacobian != nullptr;  // the stiffness difference only when asked for
     compute_section_forces(sm, s.sections[i], surface_of(m, sm.body), motion_of(in, sm.body),
-                           in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor], b, vb, f, &k, &lq);
+                           in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor], b, vb, f,
+                           linearise ? &k : nullptr, &lq);
     r += f.buckle_force;
     total += f.tension_buckle;
+    if (!linearise) continue;
     const double lb = f.buckle_force.norm();
     if (lb > 0.0 || k > 0.0) {
       const Vec3 e = lb > 0.0 ? Vec3(f.buckle_force / lb) : Vec3((f.lift_buckle - b).normalized());
@@ -329,10 +337,13 @@ Vec3 sum_section_pulls(const RestraintModel& m, const RestraintState& s, const R
 // the pelvis. Returns the contact force; updates b, iterations and convergence.
 BuckleContact solve_free_buckle(const RestraintModel& m, const RestraintState& s, const RestraintInput& in, Vec3& b,
                                 std::array<BeltSectionForces, kBeltSectionCount>& sections, int* iterations,
-                                bool* converged) {
+                                bool* converged, bool secant = true) {
   BuckleContact contact;
   *converged = false;
   int it = 0;
+  Mat3 jb = Mat3::Zero();  // the iteration's Jacobian: the linearisation, then Broyden updates
+  Vec3 r_last = Vec3::Zero(), step = Vec3::Zero();
+  bool in_contact_last = false;
   for (;; ++it) {
     Mat3 j;
     double sum_t = 0.0;
@@ -345,8 +356,15 @@ BuckleContact solve_free_buckle(const RestraintModel& m, const RestraintState& s
       break;
     }
     if (it + 1 >= m.buckle_max_iterations) break;
+    // Secant-corrected after the first step (docs/restraint.md §4); back to the linearisation when
+    // the contact switches (a kink the secant cannot learn) or the residual grew.
+    const bool in_contact = contact.penetration > 0.0;
+    if (!secant || it == 0 || in_contact != in_contact_last || r.norm() > r_last.norm()) jb = j;
+    else broyden_update(jb, step, r - r_last);
+    in_contact_last = in_contact;
+    r_last = r;
     // Newton step, capped at 2 cm so a poor linearisation cannot throw B through the body.
-    Vec3 step = buckle_newton_step(r, j);
+    step = buckle_newton_step(r, jb);
     const double n = step.norm();
     if (n > 0.02) step *= 0.02 / n;
     b += step;
@@ -612,7 +630,10 @@ void relax_buckle(const RestraintModel& m, RestraintState& s, const RestraintInp
   bool converged = false;
   RestraintState free_state = s;
   free_state.buckle_on_pelvis = false;
-  solve_free_buckle(m, free_state, in, bf, scratch, &iterations, &converged);
+  // The plain linearisation here: whether this search converges decides whether the plate slides
+  // (below), and the secant iteration converging more often changed cami-sled's peaks by up to
+  // 40 % (docs/restraint.md §4).
+  solve_free_buckle(m, free_state, in, bf, scratch, &iterations, &converged, false);
   if (!converged) return;  // no reliable place to slide to: it stays this pass
   bf = project_on_pelvis(m, in, bf);
   auto excess = [&](double t) {
