@@ -1,23 +1,52 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Extra compile options for the test programs' own sources (not the modules they test). The
+# sanitizer build of `make test` sets -O0: a test file is mostly GoogleTest and Eigen template code
+# that clang's optimiser spends about half its compile time on, while these folders' tests spend
+# their run time in the modules, which keep the build's level. The folders in numeric_test_folders
+# compute their independent answers with heavy numerics in the test code itself (RK4 of the model,
+# brute-force sampling, second formulations): at -O0 they would run several times longer, so they
+# keep the build's level (issue 11, docs/performance.md).
+set(SEATSIM_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options for test sources, e.g. -O0")
+set(numeric_test_folders contact dynamics occupant sim)
+
 # tests/<folder>/*.cpp -> test_<folder>, one gtest program per source folder (plus physics/ and
 # regression/), each linked against the whole core so a test may use any module it needs.
 file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
   get_filename_component(name ${dir} NAME)
-  if(IS_DIRECTORY ${dir} AND NOT name STREQUAL "fuzz")  # fuzz/: the libFuzzer target, below
+  # fuzz/: the libFuzzer target, below. reference/ reruns the example cases end to end against
+  # stored figures of the Release build: not built under the sanitizers (the cases' code paths are
+  # the other folders' tests, and the stored figures are the optimised build's round-off).
+  if(IS_DIRECTORY ${dir} AND NOT name STREQUAL "fuzz" AND NOT (SEATSIM_SANITIZE AND name STREQUAL "reference"))
     file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(srcs)
+      # The two files that replace the global allocation functions are an object library of their
+      # own: translation units of their own (GCC checks new/delete pairs across what it can see
+      # inline, and a replacement belongs alone anyway, so outside the unity batches), at the
+      # build's own level without SEATSIM_TEST_COMPILE_OPTIONS (a malloc replacement at -O0 calls
+      # the out-of-line, instrumented std::atomic code before the sanitizer runtime is up).
+      set(alloc_srcs ${srcs})
+      list(FILTER alloc_srcs INCLUDE REGEX "/(no_allocation_test|counting_allocator)\\.cpp$")
+      list(FILTER srcs EXCLUDE REGEX "/(no_allocation_test|counting_allocator)\\.cpp$")
       add_executable(test_${name} ${srcs})
-      # The unity build (SEATSIM_UNITY) batches a folder's test files; the two files that replace
-      # the global allocation functions stay translation units of their own (GCC checks new/delete
-      # pairs across what it can see inline, and a replacement belongs alone anyway).
-      set_source_files_properties(${dir}/no_allocation_test.cpp ${dir}/counting_allocator.cpp
-        TARGET_DIRECTORY test_${name} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+      set(parts test_${name})
+      if(alloc_srcs)
+        add_library(test_${name}_allocation OBJECT ${alloc_srcs})
+        set_target_properties(test_${name}_allocation PROPERTIES UNITY_BUILD OFF)
+        target_link_libraries(test_${name}_allocation PRIVATE seatsim_core GTest::gtest)
+        target_link_libraries(test_${name} PRIVATE test_${name}_allocation)
+        list(APPEND parts test_${name}_allocation)
+      endif()
       target_link_libraries(test_${name} PRIVATE seatsim_core GTest::gtest GTest::gtest_main)
-      target_compile_definitions(test_${name} PRIVATE
-        SEATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SEATSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+      if(NOT name IN_LIST numeric_test_folders)
+        target_compile_options(test_${name} PRIVATE ${SEATSIM_TEST_COMPILE_OPTIONS})
+      endif()
+      foreach(part ${parts})
+        target_compile_definitions(${part} PRIVATE
+          SEATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SEATSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+      endforeach()
       if(name STREQUAL "cli")
         add_dependencies(test_${name} seatsim)
       endif()

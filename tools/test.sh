@@ -5,12 +5,15 @@
 #   tests       ctest in $BUILD
 #   asan-build  clang build in $ASAN_BUILD (default build-asan/) of seatsim_core, the CLI, the test
 #               programs and the case-loader fuzzer, with AddressSanitizer and
-#               UndefinedBehaviorSanitizer (-fno-sanitize-recover: the first report fails) at -O1
-#   asan-tests  the same ctest suite on those binaries (less the headless-browser test, which
-#               exercises JavaScript, not C++, and the regression references, which run the
-#               example cases end to end through code the other tests already cover)
-#   fuzz        fuzz_case_loader for a fixed $FUZZ_SECONDS (60) on a copy of tests/fuzz/corpus/
-#               and tests/cli/bad_cases/ in $ASAN_BUILD/fuzz-corpus; a finding fails the stage
+#               UndefinedBehaviorSanitizer (-fno-sanitize-recover: the first report fails): the
+#               modules at -O2, the test programs' own code at -O0 (tests/CMakeLists.txt)
+#   asan-tests+fuzz  the ctest suite on those binaries, and beside it (one process, one core)
+#               fuzz_case_loader for a fixed $FUZZ_SECONDS (60) on a copy of tests/fuzz/corpus/ and
+#               tests/cli/bad_cases/ in $ASAN_BUILD/fuzz-corpus; a finding fails the stage.
+#               Left out of the sanitizer run: the headless-browser test (it exercises JavaScript,
+#               not C++), the regression references (not built: they rerun the example cases end
+#               to end against the Release build's figures), and the three longest physics runs
+#               (asan_long_tests below), whose code paths shorter tests cover under the sanitizers.
 # SEATSIM_SANITIZERS=0 skips the three sanitizer stages (a quick local run; CI never sets it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,10 +30,10 @@ report() {
   echo "== make test: stage times (wall)"
   local total=0
   for i in "${!names[@]}"; do
-    printf '   %-11s %7.1f s\n' "${names[$i]}" "${times[$i]}"
+    printf '   %-16s %7.1f s\n' "${names[$i]}" "${times[$i]}"
     total=$(awk -v a="$total" -v b="${times[$i]}" 'BEGIN { print a + b }')
   done
-  printf '   %-11s %7.1f s\n' total "$total"
+  printf '   %-16s %7.1f s\n' total "$total"
 }
 trap report EXIT
 
@@ -64,12 +67,16 @@ configure_and_build() {
 }
 
 asan_build() {
-  # -O1: the usual level for sanitizer builds (clang's -O1 keeps ASan reports exact), well below
-  # the compile time of -O3; line tables give reports file:line at little cost. The fuzz target
-  # adds libFuzzer's coverage to the loader sources it compiles itself (tests/fuzz/CMakeLists.txt).
+  # -O2 for the modules: clang compiles them at -O2 in about the time of -O1 here, and the
+  # sanitized suite runs about a third faster (Eigen's small fixed-size code needs the inliner);
+  # -O2 keeps ASan reports exact. The test programs' own code at -O0 (SEATSIM_TEST_COMPILE_OPTIONS;
+  # tests/CMakeLists.txt names the folders that keep -O2). Line tables give reports file:line at
+  # little cost. The fuzz target adds libFuzzer's coverage to the loader sources it compiles itself
+  # (tests/fuzz/CMakeLists.txt).
   # shellcheck disable=SC2046
   cmake -S . -B "$ASAN_BUILD" $(generator "$ASAN_BUILD") -DCMAKE_BUILD_TYPE=Release \
-    -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS_RELEASE="-O1 -gline-tables-only" \
+    -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS_RELEASE="-O2 -gline-tables-only" \
+    -DSEATSIM_TEST_COMPILE_OPTIONS=-O0 \
     -DSEATSIM_SANITIZE=address,undefined -DSEATSIM_FUZZ=ON -DSEATSIM_BENCH=OFF
   cmake --build "$ASAN_BUILD" -j "$JOBS"
 }
@@ -80,11 +87,17 @@ sanitizer_env() {
   export LSAN_OPTIONS="suppressions=$PWD/tools/lsan-suppressions.txt:print_suppressions=0"
 }
 
+# The three longest physics runs, each 25-65 s under the sanitizers against 1-5 s in Release (they
+# integrate for long at tight tolerances); the same code runs under the sanitizers in shorter
+# tests (LoadIncrementCoupling and the weak seat's collapse; the other joint-override tests; the
+# other finite-element seat tests). They run in the Release stage.
+asan_long_tests='YieldingSeatCoupling\.|OccupantOverrides\.JointLimitOverrideMovesWhereThePendulumHitsItsStop|FiniteElementSeat\.FloorCarriesTheRestingOccupantsPanLoad'
+
 asan_tests() {
   sanitizer_env
   local mpi_test='SameSweepCsvForOneTwoThreadsAndThreeMpiRanks'
   (cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS" \
-    -E "^report\\.BrowserShowsRunData\$|ReferenceCase|$mpi_test")
+    -E "^report\\.BrowserShowsRunData\$|$asan_long_tests|$mpi_test")
   # OpenMPI's run-time plugins (dlopen'ed, so LeakSanitizer cannot name them in a suppression)
   # leave allocations at exit: the MPI sweep test runs with leak detection off, address and
   # undefined-behaviour checks on.
@@ -105,11 +118,24 @@ fuzz() {
   fi
 }
 
+# The fuzzer runs beside the sanitizer tests: it is one process for a fixed wall time, so alone
+# it would leave the second core idle for a minute.
+asan_tests_and_fuzz() {
+  local log="$ASAN_BUILD/fuzz.log" rc=0 fuzz_rc=0
+  fuzz >"$log" 2>&1 &
+  local pid=$!
+  asan_tests || rc=$?
+  wait "$pid" || fuzz_rc=$?
+  echo "== fuzz (beside the tests): $log"
+  tail -n 25 "$log"
+  ((rc == 0)) || return "$rc"
+  return "$fuzz_rc"
+}
+
 stage deps bash tools/deps.sh
 stage build configure_and_build
 stage tests bash -c "cd '$BUILD' && ctest --output-on-failure -j '$JOBS'"
 if [[ "${SEATSIM_SANITIZERS:-1}" != 0 ]]; then
   stage asan-build asan_build
-  stage asan-tests asan_tests
-  stage fuzz fuzz
+  stage asan-tests+fuzz asan_tests_and_fuzz
 fi

@@ -109,8 +109,8 @@ void check_restraint_model(const RestraintModel& m);
 
 // Per-evaluation inputs from the seat, airframe and occupant modules.
 struct RestraintInput {
-  std::array<Vec3, kBeltSectionCount> anchor_position{};  // A1..A4, world, m
-  std::array<Vec3, kBeltSectionCount> anchor_velocity{};  // world, m/s
+  std::array<Vec3, kBeltSectionCount> anchor_position = zero_vec3s<kBeltSectionCount>();  // A1..A4, world, m
+  std::array<Vec3, kBeltSectionCount> anchor_velocity = zero_vec3s<kBeltSectionCount>();  // world, m/s
   RestraintBodyMotion pelvis;       // lower-torso segment (mass centre, axes, velocities)
   RestraintBodyMotion upper_torso;  // upper-torso segment
 };
