@@ -18,7 +18,7 @@ demo: build
 	$(BUILD)/seatsim run cases/cami-sled.yaml -o out/cami-sled
 
 # The suite in stages (tools/test.sh): Release build and tests, then a clang build with
-# AddressSanitizer + UndefinedBehaviorSanitizer running the tests again, then 60 s of fuzzing of
+# AddressSanitizer + UndefinedBehaviorSanitizer running the tests again beside 60 s of fuzzing of
 # the case loader; each stage's wall time is printed at the end.
 test:
 	BUILD=$(BUILD) JOBS=$(JOBS) CMAKE_FLAGS="$(CMAKE_FLAGS)" bash tools/test.sh
