@@ -57,6 +57,17 @@ void BM_MassMatrix(benchmark::State& state) {
 }
 BENCHMARK(BM_MassMatrix);
 
+// What the right-hand side runs: the upper triangle only, straight into the factor's storage.
+void BM_MassMatrixUpper(benchmark::State& state) {
+  Fixture f;
+  compute_kinematics(f.model, *f.data);
+  for (auto _ : state) {
+    compute_mass_matrix_upper(f.model, *f.data, f.data->factor);
+    benchmark::DoNotOptimize(f.data->factor.data());
+  }
+}
+BENCHMARK(BM_MassMatrixUpper);
+
 void BM_TreeCholesky(benchmark::State& state) {
   Fixture f;
   compute_kinematics(f.model, *f.data);

@@ -1,6 +1,7 @@
 #include "dynamics/forward_dynamics.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/joint_resistance.hpp"
@@ -31,55 +32,113 @@ constexpr std::array<int, kNv> make_dof_parents() {
 }
 constexpr std::array<int, kNv> kDofParent = make_dof_parents();
 
-// Each DOF's root path (itself first, then lambda(k), lambda(lambda(k)), ...) as a flat list, so
-// the factorisation loops run over contiguous indices instead of chasing parent links.
-struct RootPaths {
-  std::array<std::array<int, kNv>, kNv> dof{};
-  std::array<int, kNv> length{};
+// The strict ancestors of each DOF, A(k) = {lambda(k), lambda(lambda(k)), ...}, as at most two
+// contiguous index ranges [0, g) and [s, e) with g <= s <= e <= k (for this tree: the pelvis and
+// the trunk above a limb, then the limb's own proximal DOFs). The factorisation and the solve then
+// run over contiguous column segments (vectorisable) instead of chasing parent links.
+struct AncestorRanges {
+  std::array<int, kNv> g{}, s{}, e{};
 };
-constexpr RootPaths make_root_paths() {
-  RootPaths r;
+constexpr AncestorRanges make_ancestor_ranges() {
+  AncestorRanges r;
   for (int k = 0; k < kNv; ++k) {
-    int n = 0;
-    for (int i = k; i >= 0; i = kDofParent[i]) r.dof[k][n++] = i;
-    r.length[k] = n;
+    std::array<bool, kNv> anc{};
+    for (int i = kDofParent[k]; i >= 0; i = kDofParent[i]) anc[i] = true;
+    int g = 0;
+    while (g < k && anc[g]) ++g;
+    int s = g;
+    while (s < k && !anc[s]) ++s;
+    int e = s;
+    while (e < k && anc[e]) ++e;
+    if (s == e) s = e = g;
+    r.g[k] = g;
+    r.s[k] = s;
+    r.e[k] = e;
   }
   return r;
 }
-constexpr RootPaths kRootPaths = make_root_paths();
-}  // namespace
+constexpr AncestorRanges kAncestors = make_ancestor_ranges();
 
-void factor_tree_cholesky(MatV& h) {
-  // Featherstone 2008, Table 6.3 (LTL): no fill-in outside the root paths. L(k, i) (k > i) is
-  // stored at (i, k), so the inner loops walk down contiguous columns of the column-major matrix.
-  for (int k = kNv - 1; k >= 0; --k) {
-    const auto& path = kRootPaths.dof[k];
-    const int n = kRootPaths.length[k];
-    h(k, k) = std::sqrt(h(k, k));
-    const double inv = 1.0 / h(k, k);
-    for (int a = 1; a < n; ++a) h(path[a], k) *= inv;
-    // The root path of an ancestor path[a] is the tail path[a..n).
-    for (int a = 1; a < n; ++a) {
-      const int i = path[a];
-      const double lki = h(i, k);
-      for (int b = a; b < n; ++b) h(path[b], i) -= lki * h(path[b], k);
+// Every ancestor set really is those two ranges (else the layout needs a third range).
+constexpr bool ancestor_ranges_exact() {
+  for (int k = 0; k < kNv; ++k) {
+    std::array<bool, kNv> anc{};
+    for (int i = kDofParent[k]; i >= 0; i = kDofParent[i]) anc[i] = true;
+    for (int j = 0; j < kNv; ++j) {
+      const bool in = j < kAncestors.g[k] || (j >= kAncestors.s[k] && j < kAncestors.e[k]);
+      if (in != anc[j]) return false;
     }
   }
+  return true;
 }
+static_assert(ancestor_ranges_exact(), "a DOF's ancestors do not form two contiguous ranges");
+
+// y[0..n) -= a x[0..n); y and x never overlap (different columns, or a column and the rhs).
+inline void axpy_minus(double* __restrict__ y, const double* __restrict__ x, double a, int n) {
+  for (int j = 0; j < n; ++j) y[j] -= a * x[j];
+}
+
+// Step k of Featherstone 2008, Table 6.3 (LTL), with k a compile-time constant so every loop
+// bound is one and the compiler unrolls the whole factorisation. L(k, i) (k > i) is stored at
+// (i, k): column k of the stored matrix holds L(k, A(k)) contiguously per range. Each element
+// receives the same operations in the same order as the textbook loop over parent links.
+template <int K>
+inline void factor_step(MatV& h) {
+  constexpr int g = kAncestors.g[K], s = kAncestors.s[K], e = kAncestors.e[K];
+  double* ck = &h(0, K);
+  ck[K] = std::sqrt(ck[K]);
+  const double inv = 1.0 / ck[K];
+  for (int j = 0; j < g; ++j) ck[j] *= inv;
+  for (int j = s; j < e; ++j) ck[j] *= inv;
+  // H(A(i) + i, i) -= L(k, i) L(k, A(i) + i) for each ancestor i; A(i) + i = A(k) up to i.
+  for (int i = s; i < e; ++i) {
+    double* ci = &h(0, i);
+    axpy_minus(ci, ck, ck[i], g);
+    axpy_minus(ci + s, ck + s, ck[i], i - s + 1);
+  }
+  for (int i = 0; i < g; ++i) axpy_minus(&h(0, i), ck, ck[i], i + 1);
+}
+
+template <int... J>
+inline void factor_all(MatV& h, std::integer_sequence<int, J...>) {
+  (factor_step<kNv - 1 - J>(h), ...);  // k = n-1 down to 0
+}
+}  // namespace
+
+void factor_tree_cholesky(MatV& h) { factor_all(h, std::make_integer_sequence<int, kNv>{}); }
+
+namespace {
+// Table 6.4, x = L^-T b, for DOF I (descending I): x_I /= L_II; x_A(I) -= L(I, A(I)) x_I.
+template <int I>
+inline void solve_lt_step(const MatV& l, VecV& x) {
+  constexpr int g = kAncestors.g[I], s = kAncestors.s[I], e = kAncestors.e[I];
+  const double* ci = &l(0, I);
+  x[I] /= ci[I];
+  const double xi = x[I];
+  axpy_minus(x.data(), ci, xi, g);
+  axpy_minus(x.data() + s, ci + s, xi, e - s);
+}
+// x = L^-1 x for DOF I (ascending I), ancestors nearest first (descending index), the order of
+// the parent-link walk.
+template <int I>
+inline void solve_l_step(const MatV& l, VecV& x) {
+  constexpr int g = kAncestors.g[I], s = kAncestors.s[I], e = kAncestors.e[I];
+  const double* ci = &l(0, I);
+  double xi = x[I];
+  for (int j = e - 1; j >= s; --j) xi -= ci[j] * x[j];
+  for (int j = g - 1; j >= 0; --j) xi -= ci[j] * x[j];
+  x[I] = xi / ci[I];
+}
+template <int... J>
+inline void solve_all(const MatV& l, VecV& x, std::integer_sequence<int, J...>) {
+  (solve_lt_step<kNv - 1 - J>(l, x), ...);
+  (solve_l_step<J>(l, x), ...);
+}
+}  // namespace
 
 void solve_tree_cholesky(const MatV& l, VecV& x) {
   // Featherstone 2008, Table 6.4: x = L^-1 L^-T b.
-  for (int i = kNv - 1; i >= 0; --i) {
-    const auto& path = kRootPaths.dof[i];
-    x[i] /= l(i, i);
-    for (int a = 1; a < kRootPaths.length[i]; ++a) x[path[a]] -= l(path[a], i) * x[i];
-  }
-  for (int i = 0; i < kNv; ++i) {
-    const auto& path = kRootPaths.dof[i];
-    double xi = x[i];
-    for (int a = 1; a < kRootPaths.length[i]; ++a) xi -= l(path[a], i) * x[path[a]];
-    x[i] = xi / l(i, i);
-  }
+  solve_all(l, x, std::make_integer_sequence<int, kNv>{});
 }
 
 void compute_forward_dynamics(const OccupantModel& model, OccupantData& d, const Vec3& gravity) {
@@ -87,13 +146,13 @@ void compute_forward_dynamics(const OccupantModel& model, OccupantData& d, const
   compute_joint_resistance(model, d);
   // -(B + P + Q): the generalised force that would hold vdot = 0.
   compute_inverse_dynamics(model, d, VecV::Zero(), gravity, d.bias);
-  // A of Eq. (2).
-  compute_mass_matrix(model, d);
+  // A of Eq. (2), its upper triangle built straight into the matrix factored in place below (the
+  // factor reads and writes only those entries, so nothing is zeroed or copied).
+  compute_mass_matrix_upper(model, d, d.factor);
 
   // Solve A vdot = R - bias. A locked DOF gets a unit row and column and zero force, so its vdot
   // is 0 and the free DOFs see only their own block of A.
   d.vdot = d.joint_resistance - d.bias;
-  d.factor = d.mass_matrix;
   for (int k = 0; k < kNv; ++k) {
     if (!model.locked[k]) continue;
     d.factor.row(k).setZero();

@@ -12,7 +12,8 @@ namespace seatsim {
 void compute_forward_dynamics(const OccupantModel& model, OccupantData& data, const Vec3& gravity);
 
 // A = L^T L exploiting the tree's branch-induced sparsity (Featherstone 2008 §6.5): L^T overwrites
-// the upper triangle of `a` (the strict lower triangle is left as it was). A must be SPD.
+// the upper triangle of `a`; only entries (i, k) with i = k or i an ancestor DOF of k are read or
+// written (the rest of `a`, the strict lower triangle included, is left as it was). A must be SPD.
 void factor_tree_cholesky(MatV& a);
 // Solves A x = b in place with the factor of factor_tree_cholesky.
 void solve_tree_cholesky(const MatV& factor, VecV& x);

@@ -53,9 +53,12 @@ struct OccupantData {
   // ---- compute_forward_dynamics -------------------------------------------------------------
   VecV joint_resistance = VecV::Zero();   // generalised joint forces R (Eq. 2), N m / N
   VecV bias = VecV::Zero();               // -(B + P + Q) of Eq. (2): inverse dynamics at vdot = 0
-  MatV mass_matrix = MatV::Zero();        // A(q) of Eq. (2), CRBA
-  // Tree-sparse Cholesky factor A = L^T L (Featherstone 2008 §6.5), L^T in the upper triangle;
-  // locked DOFs factored as unit rows.
+  // A(q) of Eq. (2), full and symmetric: filled only by compute_mass_matrix (tests, diagnostics);
+  // compute_forward_dynamics builds A's upper triangle straight into `factor` instead.
+  MatV mass_matrix = MatV::Zero();
+  // Tree-sparse Cholesky factor A = L^T L (Featherstone 2008 §6.5), L^T in the structurally
+  // non-zero entries of the upper triangle (the rest is never read); locked DOFs factored as unit
+  // rows.
   MatV factor = MatV::Zero();
 
   // ---- compute_accelerations_and_reactions --------------------------------------------------

@@ -381,5 +381,70 @@ TEST(TreeCholesky, SolvesLikeDenseCholeskyOnTheMassMatrix) {
   EXPECT_LT((d.mass_matrix * x - b).norm(), 1e-10 * b.norm());
 }
 
+
+TEST(MassMatrixUpper, WritesExactlyTheStructuralUpperTriangleOfA) {
+  // Second method: the full CRBA matrix; the structure from the parent links of kSegmentLayout
+  // (A_ik != 0 only when DOF i lies on DOF k's root path, Featherstone 2008 §6.5).
+  const OccupantModel m = make_random_model(17);
+  OccupantData d;
+  set_random_state(d, 18, 1.0);
+  compute_kinematics(m, d);
+  compute_mass_matrix(m, d);
+  std::array<int, kNv> dof_parent{};
+  for (int s = 0; s < kNumSegments; ++s) {
+    const SegmentLayout& L = kSegmentLayout[s];
+    for (int k = 0; k < L.nv; ++k)
+      dof_parent[L.v_index + k] = k > 0 ? L.v_index + k - 1
+                                 : L.parent < 0 ? -1
+                                 : kSegmentLayout[L.parent].v_index + kSegmentLayout[L.parent].nv - 1;
+  }
+  MatV up = MatV::Constant(std::nan(""));
+  compute_mass_matrix_upper(m, d, up);
+  int written = 0;
+  for (int k = 0; k < kNv; ++k) {
+    std::array<bool, kNv> on_path{};
+    for (int i = k; i >= 0; i = dof_parent[i]) on_path[i] = true;
+    for (int i = 0; i < kNv; ++i) {
+      if (i <= k && on_path[i]) {
+        EXPECT_EQ(up(i, k), d.mass_matrix(i, k)) << i << "," << k;
+        ++written;
+      } else {
+        EXPECT_TRUE(std::isnan(up(i, k))) << "touched " << i << "," << k;
+      }
+    }
+  }
+  EXPECT_GT(written, kNv);
+}
+
+TEST(ForwardDynamics, AccelerationsSolveTheFullMassMatrixSystem) {
+  // Second method: Eigen's dense LLT of the full A on R - bias, with and without a locked DOF.
+  for (int locked : {-1, 19}) {
+    OccupantModel m = make_random_model(19);
+    OccupantData d;
+    set_random_state(d, 20, 1.0);
+    if (locked >= 0) {
+      m.locked[locked] = true;
+      d.v[locked] = 0.0;
+    }
+    compute_kinematics(m, d);
+    clear_external_wrenches(d);
+    const Vec3 g(0.3, -0.2, -kStandardGravity);
+    compute_forward_dynamics(m, d, g);
+    compute_mass_matrix(m, d);
+    MatV a = d.mass_matrix;
+    VecV b = d.joint_resistance - d.bias;
+    if (locked >= 0) {
+      a.row(locked).setZero();
+      a.col(locked).setZero();
+      a(locked, locked) = 1.0;
+      b[locked] = 0.0;
+    }
+    const VecV dense = a.llt().solve(b);
+    EXPECT_LT((d.vdot - dense).norm(), 1e-10 * dense.norm()) << locked;
+    if (locked >= 0) {
+      EXPECT_EQ(d.vdot[locked], 0.0);
+    }
+  }
+}
 }  // namespace
 }  // namespace seatsim
