@@ -12,7 +12,7 @@
 #               tests/cli/bad_cases/ in $ASAN_BUILD/fuzz-corpus; a finding fails the stage.
 #               Left out of the sanitizer run: the headless-browser test (it exercises JavaScript,
 #               not C++), the regression references (not built: they rerun the example cases end
-#               to end against the Release build's figures), and the three longest physics runs
+#               to end against the Release build's figures), and the four longest physics runs
 #               (asan_long_tests below), whose code paths shorter tests cover under the sanitizers.
 # SEATSIM_SANITIZERS=0 skips the three sanitizer stages (a quick local run; CI never sets it).
 set -euo pipefail
@@ -87,11 +87,12 @@ sanitizer_env() {
   export LSAN_OPTIONS="suppressions=$PWD/tools/lsan-suppressions.txt:print_suppressions=0"
 }
 
-# The three longest physics runs, each 25-65 s under the sanitizers against 1-5 s in Release (they
-# integrate for long at tight tolerances); the same code runs under the sanitizers in shorter
-# tests (LoadIncrementCoupling and the weak seat's collapse; the other joint-override tests; the
-# other finite-element seat tests). They run in the Release stage.
-asan_long_tests='YieldingSeatCoupling\.|OccupantOverrides\.JointLimitOverrideMovesWhereThePendulumHitsItsStop|FiniteElementSeat\.FloorCarriesTheRestingOccupantsPanLoad'
+# The longest physics runs, 25-90 s each under the sanitizers against 1-5 s in Release (they
+# integrate for long at tight tolerances, or settle by forward Euler over up to 200 000
+# evaluations); the same code runs under the sanitizers in shorter tests (LoadIncrementCoupling and
+# the weak seat's collapse; the other joint-override tests; the other finite-element seat tests;
+# the other SlideLaw and the belted-sled tests). They run in the Release stage.
+asan_long_tests='YieldingSeatCoupling\.|OccupantOverrides\.JointLimitOverrideMovesWhereThePendulumHitsItsStop|FiniteElementSeat\.FloorCarriesTheRestingOccupantsPanLoad|SlideLaw\.FrictionlessBeltSettlesOnTheLeastLengthPlane'
 
 asan_tests() {
   sanitizer_env
