@@ -19,10 +19,7 @@ struct Setup {
     m.buckle_friction = buckle_friction;
     // Polyester webbing, data.md §5.1 [D]: 8 % at 11.1 kN.
     const ForceDeflectionCurve web = webbing_curve_from_strain({0.02, 0.04, 0.08}, {2780.0, 5560.0, 11120.0}, 1.0, 0.0);
-    // Eigen leaves a default-constructed Vec3 uninitialised, `{}` included: the anchors' velocities
-    // (and the unused A4) are set, or the rate terms read stack garbage and results vary run to run.
-    in.anchor_position.fill(Vec3::Zero());
-    in.anchor_velocity.fill(Vec3::Zero());
+    // RestraintInput starts with every anchor (A4 unused here) at rest at the origin (zero_vec3s).
     in.anchor_position[0] = Vec3(-0.10, 0.22, -0.12);
     in.anchor_position[1] = Vec3(-0.10, -0.22, -0.12);
     in.anchor_position[2] = Vec3(-0.15, 0.20, 0.62);
