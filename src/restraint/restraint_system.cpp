@@ -44,8 +44,11 @@ constexpr std::array<RestraintAssumption, 10> kAssumptions{{
      "webbing rate of Eq. (3) from dL/dt of the rigid-body wrap (envelope theorem); buckle velocity taken as the "
      "pelvis material velocity at B; reel payout rate not subtracted"},
     {"restraint.sliding_lag",
-     "belt sliding over the body and capstan splits are updated at accepted steps; within a step the belt "
-     "plane moves with the body"},
+     "sliding: accepted_step (default): belt sliding over the body, capstan splits and the latch plate's slide "
+     "are updated at accepted steps, and within a step the belt plane moves with the body; sliding: integrated: "
+     "the slides relax to the Coulomb limit with tau = 0.1 ms (the lag tau k v is small against the belt loads "
+     "at cami-sled's slide speeds) and a slide stiffness of at least 1000 N/rad (the geometric stiffness of a "
+     "belt at ~300 N), so a slackening belt's slide rate goes to 0 continuously"},
 }};
 
 const BeltEllipsoid& surface_of(const RestraintModel& m, RestraintBody b) {
