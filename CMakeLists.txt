@@ -52,6 +52,32 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(SEATSIM_WERROR)
   add_compile_options(-Werror)
 endif()
+# AVX (x86-64 processors since 2011): the same double-precision arithmetic in the three-operand
+# VEX encoding, which drops most of SSE2's register copies (the belt wrap: 8.9k -> 7.3k
+# instructions a call; the whole cami-sled run 1137M -> 993M, docs/performance.md "Session 7").
+# No FMA (-mavx has none, and -ffp-contract=off says so): every product and sum rounds as in the
+# SSE2 build, so the example cases give the same bytes either way, but for fe-seat-example,
+# whose 189-DOF seat matrices Eigen sums in 4-wide packets (peaks within 1 %). AUTO: on when
+# the machine that builds can run it; a binary for other machines needs -DSEATSIM_AVX=OFF. The
+# sanitizer stage of `make test` builds with it off, so the suite passes under both.
+set(SEATSIM_AVX AUTO CACHE STRING "Compile with -mavx -ffp-contract=off: AUTO (when this machine has AVX), ON or OFF")
+set_property(CACHE SEATSIM_AVX PROPERTY STRINGS AUTO ON OFF)
+if(SEATSIM_AVX STREQUAL "AUTO")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS -mavx)
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx\") ? 0 : 1; }" SEATSIM_HOST_HAS_AVX)
+  unset(CMAKE_REQUIRED_FLAGS)
+  set(SEATSIM_USE_AVX ${SEATSIM_HOST_HAS_AVX})
+else()
+  set(SEATSIM_USE_AVX ${SEATSIM_AVX})
+endif()
+if(SEATSIM_USE_AVX)
+  add_compile_options(-mavx -ffp-contract=off)
+  set(SEATSIM_ISA "avx")
+else()
+  set(SEATSIM_ISA "baseline")
+endif()
+message(STATUS "seatsim instruction set: ${SEATSIM_ISA}")
 if(SEATSIM_SANITIZE)
   add_compile_options(-fsanitize=${SEATSIM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${SEATSIM_SANITIZE})
@@ -121,6 +147,12 @@ if(SEATSIM_CORE_MODULES)
   endforeach()
 endif()
 add_executable(seatsim ${cli_srcs})
+# The processor check runs before any other code of the program (a constructor), so it must not
+# be compiled for AVX itself, nor batched with files that are.
+set_source_files_properties(src/cli/cpu_check.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+if(SEATSIM_USE_AVX)
+  set_source_files_properties(src/cli/cpu_check.cpp PROPERTIES COMPILE_OPTIONS -mno-avx)
+endif()
 target_link_libraries(seatsim PRIVATE seatsim_core CLI11::CLI11)
 target_compile_definitions(seatsim PRIVATE SEATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

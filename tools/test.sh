@@ -80,12 +80,14 @@ asan_build() {
   # Executables linked -no-pie: a sanitizer test program carried ~210 000 dynamic relocations
   # (ASan's global metadata, vtables) that the loader applied at every start, against ~5 600
   # non-PIE, and the suite starts ~450 test processes and ~150 seatsim runs here.
+  # Built for the baseline x86-64 instruction set (SEATSIM_AVX=OFF, CMakeLists.txt) while the
+  # Release stage builds for AVX where the machine has it: the suite then passes under both.
   # shellcheck disable=SC2046
   cmake -S . -B "$ASAN_BUILD" $(generator "$ASAN_BUILD") -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS_RELEASE="-O2 -gline-tables-only" \
     -DSEATSIM_TEST_COMPILE_OPTIONS=-O0 -DSEATSIM_COLD_COMPILE_OPTIONS=-O0 \
     -DSEATSIM_SANITIZE=address,undefined -DSEATSIM_FUZZ=ON -DSEATSIM_BENCH=OFF \
-    -DCMAKE_EXE_LINKER_FLAGS=-no-pie
+    -DCMAKE_EXE_LINKER_FLAGS=-no-pie -DSEATSIM_AVX=OFF
   cmake --build "$ASAN_BUILD" -j "$JOBS"
 }
 

@@ -10,7 +10,7 @@
 int main(int argc, char** argv) {
   seatsim::keep_freed_memory_for_reuse();  // runs and sweeps reuse pages instead of faulting them in
   CLI::App app{"seatsim: aircraft seat, occupant and restraint crash simulation (after Laananen's SOM-LA)"};
-  app.set_version_flag("--version", std::string("seatsim ") + seatsim::kVersion);
+  app.set_version_flag("--version", std::string("seatsim ") + seatsim::kVersion + " (" + seatsim::kInstructionSet + " build)");
   app.require_subcommand(1);
   seatsim::cli::add_run_command(app);
   seatsim::cli::add_show_command(app);

@@ -31,7 +31,8 @@ void compute_kinematics(const OccupantModel& model, OccupantData& d) {
       d.position[0] = d.q.head<3>();
       const Vec3 w = d.v.segment<3>(3);
       const Vec3 u = r.transpose() * d.v.head<3>();
-      d.body_velocity[0] << w, u;
+      d.body_velocity[0].head<3>() = w;  // (not `<< w, u`: GCC 12 -mavx sees a false 32-byte over-read)
+      d.body_velocity[0].tail<3>() = u;
       s.block<3, 3>(0, 0).setZero();
       s.block<3, 3>(3, 0) = r.transpose();
       s.block<3, 3>(0, 3).setIdentity();
@@ -48,11 +49,13 @@ void compute_kinematics(const OccupantModel& model, OccupantData& d) {
         const Vec3 w = d.v.segment<3>(L.v_index);
         s.block<3, 3>(0, 0).setIdentity();
         s.block<3, 3>(3, 0) = skew(g.in_child);  // rotation about the joint centre b: v = b x w
-        vj << w, g.in_child.cross(w);
+        vj.head<3>() = w;
+        vj.tail<3>() = g.in_child.cross(w);
       } else {
         e = rotation_y(d.q[L.q_index]);
         const Vec3 ey = Vec3::UnitY();
-        s.col(0) << ey, g.in_child.cross(ey);
+        s.col(0).head<3>() = ey;
+        s.col(0).tail<3>() = g.in_child.cross(ey);
         vj = s.col(0) * d.v[L.v_index];
       }
       const Vec3 r = g.in_parent - e * g.in_child;

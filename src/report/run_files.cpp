@@ -143,6 +143,7 @@ void check_summary(const json& s, const std::string& source) {
     const json& sv = s.at("solver");
     c.object(sv, "solver");
     c.optional_string(sv, "solver", "method");
+    c.optional_string(sv, "solver", "instruction_set");
     for (const char* k : {"steps", "rhs_evaluations", "rejected_steps"}) {
       if (sv.contains(k)) c.number(sv.at(k), fmt::format("solver.{}", k));
     }

@@ -408,6 +408,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   if (out.status != RunStatus::completed) s["failure"] = out.failure;
   s["duration_s"] = t_reached;
   s["solver"] = {{"method", m.sim.integrator},
+                 {"instruction_set", kInstructionSet},
                  {"steps", result.steps},
                  {"rhs_evaluations", result.rhs_evaluations},
                  {"rejected_steps", result.rejected_steps}};

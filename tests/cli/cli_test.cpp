@@ -22,6 +22,8 @@ TEST(Cli, Version) {
   const Result r = run("--version");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("seatsim 0."), std::string::npos) << r.out;
+  // The instruction set of the build (SEATSIM_AVX), as summary.json's solver.instruction_set.
+  EXPECT_TRUE(r.out.find("(avx build)") != std::string::npos || r.out.find("(baseline build)") != std::string::npos) << r.out;
 }
 
 TEST(Cli, EveryBrokenCaseExitsTwoWithItsMessageAndWritesNothing) {
