@@ -156,6 +156,36 @@ endif()
 target_link_libraries(seatsim PRIVATE seatsim_core CLI11::CLI11)
 target_compile_definitions(seatsim PRIVATE SEATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# PLplot and OpenMPI on demand (issue 8, start-up): their shared libraries cost about 8 ms of
+# loading for every command (`seatsim run` included), so the CLI does not link them. Their users,
+# `--plots png` and `sweep --mpi`, load them from two modules beside the executable
+# (src/cli/plugins/, opened by src/cli/plugins.cpp), which resolve the rest of seatsim from the
+# executable (ENABLE_EXPORTS). The PLplot and MPI sources are kept out of their folders' unity
+# batches so the static libraries hold them as separate members that the CLI never pulls in
+# (--as-needed then drops the libraries); the tests still link them statically via seatsim_core.
+set_source_files_properties(src/report/png_plot.cpp src/report/png_plots.cpp src/sweep/mpi_sweep.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_target_properties(seatsim PROPERTIES ENABLE_EXPORTS ON)
+target_link_options(seatsim PRIVATE -Wl,--as-needed)
+target_link_libraries(seatsim PRIVATE ${CMAKE_DL_LIBS})
+function(seatsim_plugin name)
+  cmake_parse_arguments(P "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(seatsim_${name}_module MODULE ${P_SOURCES})
+  set_target_properties(seatsim_${name}_module PROPERTIES PREFIX "" OUTPUT_NAME seatsim_${name} UNITY_BUILD OFF)
+  target_include_directories(seatsim_${name}_module PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
+  target_link_libraries(seatsim_${name}_module PRIVATE ${P_DEPS})
+  target_compile_options(seatsim_${name}_module PRIVATE ${SEATSIM_COLD_COMPILE_OPTIONS})
+  add_dependencies(seatsim seatsim_${name}_module)  # building the CLI builds what it loads
+endfunction()
+if(TARGET seatsim_report AND "seatsim_report" IN_LIST _mods)
+  seatsim_plugin(png SOURCES src/cli/plugins/png_plugin.cpp src/report/png_plot.cpp src/report/png_plots.cpp
+                 DEPS PkgConfig::PLPLOT Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
+endif()
+if(TARGET seatsim_sweep AND "seatsim_sweep" IN_LIST _mods)
+  seatsim_plugin(mpi SOURCES src/cli/plugins/mpi_plugin.cpp src/sweep/mpi_sweep.cpp
+                 DEPS MPI::MPI_CXX Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+endif()
+
 # Extra compile options for the code that runs before and after a simulation, never in its time
 # step: case loading and output files (io), the report (report), the sweep driver (sweep) and the
 # CLI. The sanitizer build of `make test` sets -O0 (tools/test.sh): clang's optimiser is most of

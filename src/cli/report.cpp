@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
-#include "report/png_plots.hpp"
+#include "cli/plugins.hpp"
 #include "report/report_error.hpp"
 #include "report/write_report.hpp"
 
@@ -32,7 +32,7 @@ void add_report_command(CLI::App& app) {
       std::cout << fmt::format("seatsim report: wrote {} ({:.2f} MB)\n", r.path.string(),
                                static_cast<double>(r.bytes) / 1.0e6);
       if (*plots == "png") {
-        const PngPlotsResult p = write_png_plots(*dir);
+        const PngPlotsResult p = cli::write_png_plots_plugin(*dir);
         std::cout << fmt::format("seatsim report: wrote {} PNG plots in {}\n", p.files.size(), p.dir.string());
       }
     } catch (const ReportError& e) {

@@ -8,7 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "io/case.hpp"
-#include "report/png_plots.hpp"
+#include "cli/plugins.hpp"
 #include "sim/compile_case.hpp"
 #include "sim/run.hpp"
 
@@ -60,7 +60,7 @@ void add_run_command(CLI::App& app) {
     if (show_progress) fmt::print(stderr, "\n");
     try {
       write_outputs(out, dir);
-      if (plots == "png") write_png_plots(dir);  // from the files just written, as `seatsim report`
+      if (plots == "png") write_png_plots_plugin(dir);  // from the files just written, as `seatsim report`
     } catch (const std::exception& e) {
       fmt::print(stderr, "seatsim: cannot write outputs: {}\n", e.what());
       throw CLI::RuntimeError(kExitInternal);

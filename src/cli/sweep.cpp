@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
-#include "sweep/mpi_sweep.hpp"
+#include "cli/plugins.hpp"
 #include "sweep/sweep_result.hpp"
 #include "sweep/sweep_run.hpp"
 #include "sweep/sweep_spec.hpp"
@@ -70,7 +70,7 @@ std::optional<std::string> earlier_fingerprint(const std::filesystem::path& dir)
 }
 
 void run_sweep_command(const SweepArgs& a) {
-  std::optional<MpiSession> mpi;
+  std::optional<MpiPlugin> mpi;  // OpenMPI loaded only here (cli/plugins.hpp)
   if (a.mpi) mpi.emplace();
   const bool root = !mpi || mpi->rank() == 0;
 
@@ -137,7 +137,7 @@ void run_sweep_command(const SweepArgs& a) {
     };
   }
   try {
-    if (mpi && mpi->size() > 1) run_variants_mpi(*mpi, spec, variants, todo, opt);
+    if (mpi && mpi->size() > 1) mpi->run_variants(spec, variants, todo, opt);
     else if (root) run_variants_threaded(spec, variants, todo, opt);
   } catch (const std::exception& e) {
     fmt::print(stderr, "seatsim sweep: {}\n", e.what());
