@@ -4,6 +4,12 @@
 // control and Hairer's 4th-order continuous extension, as in the code DOPRI5 of Hairer,
 // Norsett & Wanner, Solving ODEs I, 2nd ed., Sec. II.5 (Table 5.2) and II.6 (dense output).
 // The tableau's order conditions are checked in tests/integrate/dormand_prince_test.cpp.
+//
+// Projection: the end state of every trial is projected (System::project, e.g. unit
+// quaternions) before the FSAL stage is evaluated there, so f_new() is f at the state the step
+// commits and the system's last evaluation is at exactly that state (sim/step.cpp's
+// accept_step reuses it instead of evaluating again). The driver then does not project a second
+// time (kProjectsEndState): renormalising twice is not bit-idempotent.
 #include <algorithm>
 #include <cmath>
 
@@ -44,6 +50,7 @@ class DormandPrinceStepper {
  public:
   using State = StateOf<System>;
   using T = DormandPrinceTableau;
+  static constexpr bool kProjectsEndState = true;  // integrate.hpp: no project() after the step
 
   DormandPrinceStepper(const IntegratorSettings& s, Eigen::Index n)
       : fixed_(s.fixed_step), norm_(s, n), k2_(State::Zero(n)), k3_(State::Zero(n)),
@@ -52,7 +59,8 @@ class DormandPrinceStepper {
         r0_(State::Zero(n)), r1_(State::Zero(n)), r2_(State::Zero(n)), r3_(State::Zero(n)),
         r4_(State::Zero(n)) {}
 
-  // Six derivative calls; k1 = f is the previous step's k7 (FSAL). f_new() = k7 always.
+  // Six derivative calls; k1 = f is the previous step's k7 (FSAL). f_new() = k7 always, at the
+  // projected y_new().
   StepTrial attempt(CountedDerivative<System>& rhs, double t, const State& y, const State& k1,
                     double h) {
     stage_ = y + (h * T::a[1][0]) * k1;
@@ -67,6 +75,7 @@ class DormandPrinceStepper {
                       T::a[5][4] * k5_);
     rhs(t + h, stage_, k6_);
     y_new_ = y + h * (T::b[0] * k1 + T::b[2] * k3_ + T::b[3] * k4_ + T::b[4] * k5_ + T::b[5] * k6_);
+    rhs.system.project(y_new_);  // the accepted state (a rejected trial's projection is discarded)
     rhs(t + h, y_new_, f_new_);
     // e = b - bhat (b[1] = bhat[1] = 0; b[6] = 0).
     error_ = h * ((T::b[0] - T::bhat[0]) * k1 + (T::b[2] - T::bhat[2]) * k3_ +

@@ -1,7 +1,9 @@
 #pragma once
 // The time-integration driver: advances an OdeSystem from t0 to t_end with the method the case
 // chooses, calling project() and accept() once per accepted step and the observer after them
-// (and, if it has before_accept(), also between project() and accept()).
+// (and, if it has before_accept(), also between project() and accept()). A stepper with
+// kProjectsEndState (Dormand-Prince) projects each trial's end state itself, before its last
+// derivative evaluation there; the driver then leaves y as the stepper gave it.
 // No heap allocation after the buffers are sized at the start (fixed-size Eigen states when
 // System::kSize is fixed); no exceptions or printing inside the step loop. Deterministic: the
 // result depends only on the inputs.
@@ -51,6 +53,16 @@ struct NullObserver {
 };
 
 namespace detail {
+
+// True for a stepper whose y_new() is already projected (and f_new() evaluated there).
+template <class Stepper>
+constexpr bool projects_end_state() {
+  if constexpr (requires { Stepper::kProjectsEndState; }) {
+    return Stepper::kProjectsEndState;
+  } else {
+    return false;
+  }
+}
 
 inline constexpr int kNonfiniteRetries = 2;  // brief: "after trying a smaller step once or twice"
 inline constexpr double kNonfiniteShrink = 0.25;
@@ -163,7 +175,7 @@ IntegrationResult run(System& system, const IntegratorSettings& s, double t0,
     t = last ? t_end : t + h_try;
     y = stepper.y_new();
     f = stepper.f_new();
-    system.project(y);
+    if constexpr (!projects_end_state<Stepper>()) system.project(y);
     if constexpr (ObservesBeforeAccept<Observer, StepView<State>>) {
       const StepView<State> before(t_prev, t, y, f, &stepper, interpolate_fn);
       observer.before_accept(before);

@@ -192,9 +192,13 @@ void evaluate_outputs(const Model& m, SimData& d, double t, const SimState& y) {
 }
 
 // Samples outputs on the fixed grids inside each accepted step, and watches for trouble.
+// The samples are evaluated in their own SimData (`out`, given the committed state of d before
+// each step's samples), not in d: d keeps the integrator's last evaluation, Dormand-Prince's FSAL
+// stage at the accepted state, which accept_step then commits from without evaluating again.
 struct Recorder {
   const Model& m;
   SimData& d;
+  SimData& out;
   const RunOptions& opt;
   ChannelTable& table;
   ChannelSet& injury;
@@ -217,19 +221,22 @@ struct Recorder {
   void record_until(double t_end, const auto& interpolate) {
     SimState y;
     constexpr double kNever = std::numeric_limits<double>::infinity();
+    bool synced = false;
     for (;;) {
       const double tr = next_row < n_rows && row_time(next_row) <= t_end ? row_time(next_row) : kNever;
       const double ts = next_sample < n_injury && sample_time(next_sample) <= t_end ? sample_time(next_sample) : kNever;
       const double t = std::min(tr, ts);
       if (t == kNever) break;
+      if (!synced) copy_committed_state(d, out);  // once per step, and only for a step with samples
+      synced = true;
       interpolate(t, y);
-      evaluate_outputs(m, d, t, y);
+      evaluate_outputs(m, out, t, y);
       if (tr == t) {
-        append_channel_row(m, d, t, table);
+        append_channel_row(m, out, t, table);
         ++next_row;
       }
       if (ts == t) {
-        store_injury_sample(m, d, next_sample, injury);
+        store_injury_sample(m, out, next_sample, injury);
         ++next_sample;
       }
     }
@@ -249,7 +256,8 @@ struct Recorder {
   template <class View>
   bool on_step(const View& v) {
     ++steps;
-    // accept_step evaluated d at the accepted state: it must still be physical (sim/instability.cpp).
+    // d holds the evaluation at the accepted state (accept_step's, or the FSAL stage it reused):
+    // it must still be physical (sim/instability.cpp).
     // The step was recorded before the commit (before_accept), so the outputs show the run up to
     // where it failed.
     std::string unstable = check_instability(m, bounds, d, v.t());
@@ -344,6 +352,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
     settle_json["residual_speed_m_s"] = y.segment<kNv>(kNq).head<3>().norm();
   }
   const auto wall_settled = std::chrono::steady_clock::now();
+  invalidate_evaluation(d);  // d.occupant is set here outside evaluate_step
   d.occupant.q = y.head<kNq>();
   set_uniform_velocity(d.occupant, m.crash.initial_attitude * m.crash.initial_velocity);
   compute_kinematics(m.occupant, d.occupant);
@@ -379,7 +388,14 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   ChannelSet injury_record;
   const std::size_t n_injury = static_cast<std::size_t>(std::floor(m.sim.duration / injury_record.dt_s + 1e-9)) + 1;
   prepare_injury_record(m, n_injury, injury_record);
-  Recorder rec{m, d, opt, table, injury_record, n_rows, n_injury};
+  // The Recorder's SimData, built as d was (sizes and capacities: copy_committed_state allocates
+  // nothing in the step loop).
+  SimData out_d;
+  out_d.contact = make_contact_state(m.contact);
+  out_d.surface_motion.assign(m.contact.surfaces.size(), RigidMotion{});
+  out_d.seat = make_seat_coupling_data(m);
+  out_d.occupant = d.occupant;
+  Recorder rec{m, d, out_d, opt, table, injury_record, n_rows, n_injury};
   rec.wall0 = wall0;
   rec.bounds = instability_bounds(m);
   IntegrationResult result;

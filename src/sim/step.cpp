@@ -4,6 +4,8 @@
 // the solve for the accelerations (joint resistance R, gravity P and the velocity terms B inside).
 #include "sim/step.hpp"
 
+#include <cstring>
+
 #include "contact/contact_forces.hpp"
 #include "dynamics/forward_dynamics.hpp"
 #include "dynamics/inverse_dynamics.hpp"
@@ -114,6 +116,7 @@ void apply_external_loads(const Model& m, SimData& d) {
 }  // namespace
 
 void evaluate_step(const Model& m, SimData& d, double t, const SimState& y, SimState& dydt, EvaluationUse use) {
+  ++d.evaluations;
   compute_aircraft_motion(m, d, t);
   compute_seat_frames(m, d, y(kNq + kNv), y(kNq + kNv + 1));  // cushion planes on the deflected seat
   compute_occupant_kinematics(m, d, y);
@@ -131,13 +134,72 @@ void evaluate_step(const Model& m, SimData& d, double t, const SimState& y, SimS
     dydt.segment<kRestraintSlideSize>(kRestraintStateOffset) = d.restraint_forces.slide_rate;
   else
     dydt.segment<kRestraintSlideSize>(kRestraintStateOffset).setZero();
+  EvaluationMemo& e = d.evaluated;
+  e.valid = true;
+  e.derivative = use == EvaluationUse::derivative;
+  e.crash_active = d.crash_active;
+  e.belts_active = d.belts_active;
+  e.history = d.history;
+  e.t = t;
+  e.y = y;
+}
+
+bool holds_evaluation(const SimData& d, double t, const SimState& y, EvaluationUse use) {
+  const EvaluationMemo& e = d.evaluated;
+  // Bit for bit (memcmp): -0.0 and +0.0 are different states here, a NaN is never matched.
+  return e.valid && e.history == d.history && e.crash_active == d.crash_active && e.belts_active == d.belts_active &&
+         (e.derivative || use == EvaluationUse::forces_only) && std::memcmp(&e.t, &t, sizeof t) == 0 &&
+         std::memcmp(e.y.data(), y.data(), sizeof(double) * kStateSize) == 0;
+}
+
+void copy_committed_state(const SimData& from, SimData& to) {
+  // Vectors and Eigen vectors of equal sizes (and reserved capacities) are copied in place.
+  to.contact = from.contact;  // hysteresis, sides, events, and its caches
+  to.restraint = from.restraint;
+  to.restraint_input = from.restraint_input;    // evaluated, but cheap: as if evaluated in `from`
+  to.restraint_forces = from.restraint_forces;
+  // The seat: what compute_seat_frames, move_seat_anchors, compute_absorber_rate and the seat
+  // channels read (seat_coupling.cpp, seat_outputs.cpp). The finite-element state only after a
+  // new analysis (copy_seat_history: no allocation); trial and best are accept_seat's own.
+  const SeatCouplingData& a = from.seat;
+  SeatCouplingData& b = to.seat;
+  b.plane_center = a.plane_center;
+  b.plane_translation = a.plane_translation;
+  b.plane_rotation = a.plane_rotation;
+  b.anchor_displacement = a.anchor_displacement;
+  b.absorber = a.absorber;
+  b.max_stroke = a.max_stroke;
+  b.collapsed = a.collapsed;
+  b.collapse_time = a.collapse_time;
+  b.deflection_out_of_range = a.deflection_out_of_range;
+  b.event_limit_hits = a.event_limit_hits;
+  if (b.analyses != a.analyses) {
+    if (a.fe && b.fe) copy_seat_history(*a.fe, *b.fe);
+    b.load = a.load;
+    b.group_force = a.group_force;
+    b.analysed_force = a.analysed_force;
+    b.reactions = a.reactions;
+    b.peak_reaction_force = a.peak_reaction_force;
+    b.peak_reaction_moment = a.peak_reaction_moment;
+    b.largest_residual = a.largest_residual;
+    b.relaxation = a.relaxation;
+    b.analyses = a.analyses;
+  }
+  to.t_last_accept = from.t_last_accept;
+  to.belts_active = from.belts_active;
+  to.crash_active = from.crash_active;
+  invalidate_evaluation(to);
 }
 
 bool accept_step(const Model& m, SimData& d, double t, const SimState& y) {
-  // The integrator's last evaluation may be a rejected trial or the unprojected state: evaluate
-  // the forces again at the accepted, projected state before committing hysteresis and belts.
-  SimState scratch;
-  evaluate_step(m, d, t, y, scratch, EvaluationUse::forces_only);
+  // The commits read d evaluated at the accepted, projected state. Dormand-Prince's FSAL stage
+  // was that evaluation (dormand_prince.hpp; the Recorder samples into its own SimData); the
+  // other methods' last evaluation was a corrector or stage at another state: evaluate again.
+  if (!holds_evaluation(d, t, y)) {
+    SimState scratch;
+    evaluate_step(m, d, t, y, scratch, EvaluationUse::forces_only);
+  }
+  ++d.history;  // from here the committed state changes: no earlier evaluation is current
   commit_contacts(m.contact, d.contact, t, contact_inputs(d));
   bool moved = false;
   if (d.belts_active) {
@@ -198,6 +260,7 @@ void fit_belts(Model& m, SimData& d) {
   }
   fit(st, 0.0);
   reset_restraint_slide_origin(st);  // the run's slide state starts at 0 here (pack_state)
+  invalidate_evaluation(d);
   d.restraint = st;
   compute_restraint_forces(r, d.restraint, d.restraint_input, d.restraint_forces);
   d.belts_active = true;

@@ -9,12 +9,7 @@
 
 namespace seatsim {
 
-// [q; v] of the occupant, then the seat's absorber stroke and rate (seat_coupling.hpp), then the
-// belts' and latch plate's slide over the body (restraint_system.hpp, RestraintSlide).
-inline constexpr int kSeatStateOffset = kNq + kNv;
-inline constexpr int kRestraintStateOffset = kSeatStateOffset + kSeatStateSize;
-inline constexpr int kStateSize = kRestraintStateOffset + kRestraintSlideSize;
-using SimState = Eigen::Matrix<double, kStateSize, 1>;
+// The state layout (kStateSize, SimState) is in sim_data.hpp.
 
 // Table of contents of a time step (each line a call into the file that owns the mechanism).
 // forces_only: for an evaluation whose derivative is discarded (output samples, the commit at an
@@ -26,7 +21,24 @@ void evaluate_step(const Model& m, SimData& d, double t, const SimState& y, SimS
 // After an accepted step: commit hysteresis (cushions, webbing), belt positions, contact events.
 // True when the commit moved the belts (their quasi-static slide at accepted steps) or the seat
 // (an analysis of its structure), which changes the derivative at (t, y).
+// The commit needs d evaluated at (t, y): accept_step evaluates it (forces_only) unless d already
+// holds an evaluation at exactly this (t, y) since the last commit (holds_evaluation), which is
+// the case after Dormand-Prince's FSAL stage at the projected state (dormand_prince.hpp).
 bool accept_step(const Model& m, SimData& d, double t, const SimState& y);
+// True when d holds an evaluation at (t, y), bit for bit, made with the current committed
+// history and flags, at least as complete as `use` (a derivative evaluation serves forces_only).
+bool holds_evaluation(const SimData& d, double t, const SimState& y, EvaluationUse use = EvaluationUse::forces_only);
+// For code that changes d's committed state or evaluated members other than through
+// evaluate_step / accept_step: no earlier evaluation may be reused after it.
+inline void invalidate_evaluation(SimData& d) {
+  ++d.history;
+  d.evaluated.valid = false;
+}
+// Copies into `to` what an evaluation and the outputs read from the committed state of `from`
+// (contacts, belts, seat, flags), so `to` can be evaluated at a time inside the step (the
+// Recorder's samples) while `from` keeps its own evaluation for accept_step. `to` must have been
+// built like `from` (make_contact_state, make_seat_coupling_data): nothing is allocated.
+void copy_committed_state(const SimData& from, SimData& to);
 
 // The integrator's view of the system (integrate/ode_system.hpp).
 struct SimSystem {

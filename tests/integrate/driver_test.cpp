@@ -1,4 +1,4 @@
-// The driver's contract: statuses, landing on t_end, project/accept once per accepted step,
+// The driver's contract: statuses, landing on t_end, accept once per accepted step (projected),
 // observer stop, determinism, and agreement of the two methods with each other.
 #include <algorithm>
 #include <cmath>
@@ -124,12 +124,15 @@ TEST(Driver, ObserverFalseStopsRun) {
   }
 }
 
-// project() then accept() exactly once per accepted step, never for a rejected one: the
-// accept times must be the observer's step ends, one to one, in order, with project() just
-// before each, and the run must have had rejections for this to mean anything.
+// accept() exactly once per accepted step, never for a rejected one, after project(): the
+// accept times must be the observer's step ends, one to one, in order, and the run must have had
+// rejections for this to mean anything. Adams-Moulton and RK4 project once per accepted step,
+// just before accept(); Dormand-Prince projects every trial's end state before its FSAL
+// evaluation (dormand_prince.hpp), so once per trial, accepted or rejected.
 struct RecordingOrbit : KeplerOrbit {
   int project_calls = 0;
   int pending_projects = 0;
+  int most_pending = 0;  // project() calls between two accept()s, at most
   bool project_before_each_accept = true;
   std::vector<double> accept_times;
   void project(State&) {
@@ -137,7 +140,8 @@ struct RecordingOrbit : KeplerOrbit {
     ++pending_projects;
   }
   void accept(double t, const State&) {
-    project_before_each_accept = project_before_each_accept && pending_projects == 1;
+    project_before_each_accept = project_before_each_accept && pending_projects >= 1;
+    most_pending = std::max(most_pending, pending_projects);
     pending_projects = 0;
     accept_times.push_back(t);
   }
@@ -161,7 +165,11 @@ TEST(Driver, ProjectAndAcceptCalledOncePerAcceptedStepOnly) {
     const IntegrationResult r = integrate(system, s, 0.0, system.exact(0.0), 4.0 * kPi, obs);
     ASSERT_EQ(r.status, IntegrationStatus::completed);
     EXPECT_GT(r.rejected_steps, 0) << to_string(m);
-    EXPECT_EQ(system.project_calls, r.steps);
+    const bool per_trial = m == IntegrationMethod::dormand_prince;
+    EXPECT_EQ(system.project_calls, per_trial ? r.steps + r.rejected_steps : r.steps) << to_string(m);
+    if (!per_trial) {
+      EXPECT_EQ(system.most_pending, 1) << to_string(m);
+    }
     EXPECT_EQ(static_cast<long>(system.accept_times.size()), r.steps);
     EXPECT_TRUE(system.project_before_each_accept);
     EXPECT_EQ(system.accept_times, obs.t);
