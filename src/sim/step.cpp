@@ -125,9 +125,13 @@ void evaluate_step(const Model& m, SimData& d, double t, const SimState& y, SimS
   apply_external_loads(m, d);
   const Vec3 gravity(0.0, 0.0, -m.crash.gravity);
   compute_forward_dynamics(m.occupant, d.occupant, gravity);
-  VecQ qdot;
-  compute_position_derivative(m.occupant, d.occupant.q, d.occupant.v, qdot);
-  dydt.head<kNq>() = qdot;
+  if (use == EvaluationUse::derivative) {
+    VecQ qdot;
+    compute_position_derivative(m.occupant, d.occupant.q, d.occupant.v, qdot);
+    dydt.head<kNq>() = qdot;
+  } else {
+    dydt.head<kNq>().setZero();  // nothing recorded or committed reads dq/dt
+  }
   dydt.segment<kNv>(kNq) = d.occupant.vdot;
   dydt.segment<kSeatStateSize>(kSeatStateOffset) = compute_absorber_rate(m, d);  // the stroking seat
   if (d.belts_active)

@@ -13,8 +13,9 @@ namespace seatsim {
 
 // Table of contents of a time step (each line a call into the file that owns the mechanism).
 // forces_only: for an evaluation whose derivative is discarded (output samples, the commit at an
-// accepted state, the belt fit): the belts' slide rates are skipped (their dydt entries are 0);
-// forces, accelerations and every recorded quantity are the same as with derivative.
+// accepted state, the belt fit): the belts' slide rates and the position rates dq/dt are skipped
+// (their dydt entries are 0); forces, accelerations and every recorded quantity are the same as
+// with derivative.
 enum class EvaluationUse { derivative, forces_only };
 void evaluate_step(const Model& m, SimData& d, double t, const SimState& y, SimState& dydt,
                    EvaluationUse use = EvaluationUse::derivative);
