@@ -3,8 +3,11 @@
 // integrators agree to 1 %. Independent answers: the same model solved at a tenfold tighter
 // tolerance, and by a second method (Dormand-Prince, one-step, against Adams-Moulton, multistep;
 // docs/integrators.md). The one documented exception (docs/validation.md "Numerical
-// convergence"): femur compression left, a 225 N peak of a near-zero force in the rebound, 1.5 %
-// from DP 1e-6 to 1e-7, held here to 2 %.
+// convergence"): femur compression left, a 225 N peak of a near-zero force in the rebound, held
+// here to 5 %. It is chaotic at round-off: with the absolute tolerance moved by 1e-12 relative
+// (20 runs, k * 1e-12, k = 1..20) Dormand-Prince at 1e-6 gives 216.0-229.9 N before the FSAL
+// reuse of accept5 and 216.3-229.1 N after it (2-3 of 20 beyond 2 % of the 1e-7 value); the
+// case's own 1e-6 then gave 226.5 N before and 215.9 N after (4.3 % from 1e-7's 225.5 N).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -53,7 +56,7 @@ void expect_within(const std::map<std::string, double>& a, const std::map<std::s
     const double y = b.at(key);
     const double scale = std::max(std::abs(x), std::abs(y));
     if (scale == 0.0) continue;
-    const double limit = key == "/injury/femur_compression_l_N" ? 0.02 : 0.01;
+    const double limit = key == "/injury/femur_compression_l_N" ? 0.05 : 0.01;
     EXPECT_LE(std::abs(x - y) / scale, limit) << what << " " << key << ": " << x << " vs " << y;
   }
 }
