@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace seatsim {
 namespace {
@@ -208,6 +209,43 @@ void arc_lengths(const BeltPath& path, const BeltArcParameter& ap, double* arc_p
   return std::signbit(y) ? -a : a;
 }
 
+// Two lanes of doubles (one SSE2 register) and their comparison masks (GCC/Clang vector
+// extensions: the same operations as scalar code, lane by lane, so the same results).
+typedef double BeltLanes2 __attribute__((vector_size(16)));
+typedef long long BeltMask2 __attribute__((vector_size(16)));
+
+// atan2_fast on two independent arguments at once: both branches of each of atan2_fast's
+// conditions are computed and the lane's one selected, so each lane gets atan2_fast's result bit
+// for bit; the wrap's four angles go through it in two pairs (psi_p with psi_q; the wrap angle
+// with the application parameter), about the cost of one scalar call per pair. Lanes where
+// atan2_fast defers to libm (both zero, infinite or NaN) are redone by it.
+[[gnu::always_inline]] inline BeltLanes2 atan2_fast2(BeltLanes2 y, BeltLanes2 x) {
+  constexpr double kMoreBits = 6.123233995736765886130e-17;  // as in atan2_fast
+  const BeltMask2 sign = {static_cast<long long>(0x8000000000000000ULL), static_cast<long long>(0x8000000000000000ULL)};
+  const BeltLanes2 ax = (BeltLanes2)((BeltMask2)x & ~sign), ay = (BeltLanes2)((BeltMask2)y & ~sign);
+  const BeltMask2 swap = ay > ax;
+  const BeltLanes2 t = (swap ? ax : ay) / (swap ? ay : ax);
+  const BeltMask2 big = t > 0.66;
+  const BeltLanes2 r = big ? (t - 1.0) / (t + 1.0) : t;
+  const BeltLanes2 z = r * r;
+  const BeltLanes2 pz = (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z - 7.500855792314704667340e1) * z -
+                         1.228866684490136173410e2) * z - 6.485021904942025371773e1;
+  const BeltLanes2 qz = ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) * z + 4.328810604912902668951e2) * z +
+                         4.853903996359136964868e2) * z + 1.945506571482613964425e2;
+  BeltLanes2 a = r + r * z * pz / qz;
+  a = big ? 0.25 * kPi + (a + 0.5 * kMoreBits) : a;
+  a = swap ? (0.5 * kPi - a) + kMoreBits : a;
+  a = x < 0.0 ? (kPi - a) + 2.0 * kMoreBits : a;
+  a = (BeltLanes2)((BeltMask2)a ^ ((BeltMask2)y & sign));  // signbit(y) ? -a : a
+  // atan2_fast's libm lanes: s = |x| + |y| is > 0 and finite exactly when it computes.
+  const BeltLanes2 s = ax + ay;
+  const BeltMask2 ok = (s > 0.0) & (s < std::numeric_limits<double>::infinity());
+  if (!(ok[0] && ok[1])) [[unlikely]] {
+    for (int i = 0; i < 2; ++i) a[i] = atan2_fast(y[i], x[i]);
+  }
+  return a;
+}
+
 // std::round (halves away from zero) without the libm call, for the small quotients below; the
 // difference x - trunc(x) is exact, so the result is std::round's.
 inline double round_half_away(double x) {
@@ -220,12 +258,11 @@ inline double round_half_away(double x) {
 }
 
 // belt_application, inlined into the wrap.
-[[gnu::always_inline]] inline BeltArcParameter application_parameter(const BeltPath& path, const Vec3& force) {
-  // X'(psi).F = rho (sin psi F.u + cos psi F.v) = 0 -> the in-plane normal is along F there.
-  const double fu = dot3(force, path.u);
-  const double fv = dot3(force, path.v);
+// From F.u, F.v and atan2(-F.v, F.u) (the wrap pairs that atan2 with another).
+[[gnu::always_inline]] inline BeltArcParameter application_parameter_from(const BeltPath& path, double fu, double fv,
+                                                                         double psi) {
   BeltArcParameter a;
-  a.psi = atan2_fast(-fv, fu);
+  a.psi = psi;
   const double n = std::sqrt(fu * fu + fv * fv);
   if (n > 0.0) {
     const double in = 1.0 / n;
@@ -250,11 +287,17 @@ inline double round_half_away(double x) {
   return a;
 }
 
+[[gnu::always_inline]] inline BeltArcParameter application_parameter(const BeltPath& path, const Vec3& force) {
+  // X'(psi).F = rho (sin psi F.u + cos psi F.v) = 0 -> the in-plane normal is along F there.
+  const double fu = dot3(force, path.u);
+  const double fv = dot3(force, path.v);
+  return application_parameter_from(path, fu, fv, atan2_fast(-fv, fu));
+}
+
 // alpha + g of tangent_angle as a number, on the branch of atan2(y, x) + g, which lies in
 // (-pi, 3 pi / 2): with y >= 0 alpha is in [0, pi], so a negative atan2 of the sum means it
 // passed pi; with y < 0 alpha + g lies in (-pi, pi / 2) and atan2 has it.
-[[gnu::always_inline]] inline double tangent_angle_value(double y, double c, double s) {
-  double angle = atan2_fast(s, c);
+[[gnu::always_inline]] inline double tangent_angle_value(double y, double angle) {
   if (!std::signbit(y) && angle < 0.0) angle += 2.0 * kPi;
   return angle;
 }
@@ -326,8 +369,9 @@ BeltPath wrap_planar(const BeltEllipsoid& e, const RestraintBodyMotion& body, co
   double cp = 1.0, sp = 0.0, cw = 1.0, sw = 0.0;
   tangent_angle(-up, vp, rp, rho, &cp, &sp);
   tangent_angle(uq, vq, rq, rho, &cw, &sw);
-  const double psi_p = tangent_angle_value(vp, cp, sp);
-  const double psi_q = kPi - tangent_angle_value(vq, cw, sw);
+  const BeltLanes2 angles = atan2_fast2(BeltLanes2{sp, sw}, BeltLanes2{cp, cw});
+  const double psi_p = tangent_angle_value(vp, angles[0]);
+  const double psi_q = kPi - tangent_angle_value(vq, angles[1]);
   if (!(psi_q > psi_p)) return out;  // the straight line clears the body on this side
 
   out.wrapped = true;
@@ -358,10 +402,15 @@ BeltPath wrap_planar(const BeltEllipsoid& e, const RestraintBodyMotion& body, co
   // above a half turn on the same side of it, so the sphere-image arc decides the branch.
   const Vec3 t1 = -out.dir_p;
   const Vec3 t1xq = t1.cross(out.dir_q);
-  const double turn = atan2_fast(std::sqrt(dot3(t1xq, t1xq)), dot3(t1, out.dir_q));
+  // Application point for equal tensions on both sides (the frictionless case): its atan2 is
+  // paired with the turn's.
+  const Vec3 f = out.dir_p + out.dir_q;
+  const double fu = dot3(f, out.u), fv = dot3(f, out.v);
+  const BeltLanes2 turn_app =
+      atan2_fast2(BeltLanes2{std::sqrt(dot3(t1xq, t1xq)), -fv}, BeltLanes2{dot3(t1, out.dir_q), fu});
+  const double turn = turn_app[0];
   out.wrap_angle = (psi_q - psi_p) > kPi ? 2.0 * kPi - turn : turn;
-  // Application point for equal tensions on both sides (the frictionless case).
-  const BeltArcParameter ap = application_parameter(out, out.dir_p + out.dir_q);
+  const BeltArcParameter ap = application_parameter_from(out, fu, fv, turn_app[1]);
   out.psi_application = ap.psi;
   out.cos_application = ap.c;
   out.sin_application = ap.s;
