@@ -115,7 +115,11 @@ void arc_lengths(const BeltPath& path, const BeltArcParameter& ap, double* arc_p
                         &cs);
     const double c1 = path.cos_p * ap.c + path.sin_p * ap.s, s1 = path.cos_p * ap.s - path.sin_p * ap.c;
     const double c2 = ap.c * path.cos_q + ap.s * path.sin_q, s2 = ap.c * path.sin_q - ap.s * path.cos_q;
-    const double chh1 = std::sqrt(0.5 * (1.0 + c1)), chh2 = std::sqrt(0.5 * (1.0 + c2));
+    // Both roots as one 2-lane packet sqrt (correctly rounded, as std::sqrt): GCC had compiled
+    // these two std::sqrt as unconditional libm calls, with the wrap's live registers spilled
+    // around each.
+    const Eigen::Array2d chh = (0.5 * (1.0 + Eigen::Array2d(c1, c2))).sqrt();
+    const double chh1 = chh[0], chh2 = chh[1];
     const double shh1 = s1 / (2.0 * chh1), shh2 = s2 / (2.0 * chh2);
     const double cm1 = path.cos_p * chh1 - path.sin_p * shh1, sm1 = path.sin_p * chh1 + path.cos_p * shh1;
     const double cm2 = ap.c * chh2 - ap.s * shh2, sm2 = ap.s * chh2 + ap.c * shh2;
