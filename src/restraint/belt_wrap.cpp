@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace seatsim {
 namespace {
 
@@ -263,7 +267,9 @@ inline double round_half_away(double x) {
 
 // belt_application, inlined into the wrap.
 // From F.u, F.v and atan2(-F.v, F.u) (the wrap pairs that atan2 with another).
-[[gnu::always_inline]] inline BeltArcParameter application_parameter_from(const BeltPath& path, double fu, double fv,
+// `path`: a BeltPath, or anything with its psi_p, psi_q and their cos and sin.
+template <class ArcEnds>
+[[gnu::always_inline]] inline BeltArcParameter application_parameter_from(const ArcEnds& path, double fu, double fv,
                                                                          double psi) {
   BeltArcParameter a;
   a.psi = psi;
@@ -432,9 +438,229 @@ BeltPath wrap_planar(const BeltEllipsoid& e, const RestraintBodyMotion& body, co
   return out;
 }
 
+// Two wraps over one ellipsoid and one body motion at once (wrap_belt_pair: the lap halves, which
+// both wrap the pelvis), lane k for strand k: wrap_planar's operations in wrap_planar's order on
+// two-lane vectors (one SSE2 instruction where the scalar code takes two), so each lane's numbers
+// are wrap_planar's bit for bit; the shared frame (the ellipsoid's centre, S^-1) is found once.
+// Branches become per-lane selects; a lane that would leave wrap_planar early (a straight strand)
+// sends both strands through wrap_planar. No FMA can enter (the build has no -mfma; and the
+// source states every product and sum as wrap_planar does).
+struct Lanes3 {
+  BeltLanes2 x, y, z;
+};
+
+[[gnu::always_inline]] inline BeltLanes2 sqrt2(BeltLanes2 v) {
+#if defined(__SSE2__)
+  return (BeltLanes2)_mm_sqrt_pd((__m128d)v);  // correctly rounded, as std::sqrt
+#else
+  return BeltLanes2{std::sqrt(v[0]), std::sqrt(v[1])};
+#endif
+}
+[[gnu::always_inline]] inline BeltLanes2 select2(BeltMask2 m, BeltLanes2 a, BeltLanes2 b) { return m ? a : b; }
+[[gnu::always_inline]] inline Lanes3 select3(BeltMask2 m, const Lanes3& a, const Lanes3& b) {
+  return {m ? a.x : b.x, m ? a.y : b.y, m ? a.z : b.z};
+}
+[[gnu::always_inline]] inline Lanes3 lanes3(const Vec3& a, const Vec3& b) {
+  return {BeltLanes2{a.x(), b.x()}, BeltLanes2{a.y(), b.y()}, BeltLanes2{a.z(), b.z()}};
+}
+[[gnu::always_inline]] inline Vec3 lane_of(const Lanes3& v, int k) { return Vec3(v.x[k], v.y[k], v.z[k]); }
+[[gnu::always_inline]] inline Lanes3 sub3(const Lanes3& a, const Lanes3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+[[gnu::always_inline]] inline Lanes3 sub3(const Lanes3& a, const Vec3& b) {
+  return {a.x - b.x(), a.y - b.y(), a.z - b.z()};
+}
+[[gnu::always_inline]] inline Lanes3 add3(const Lanes3& a, const Lanes3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+[[gnu::always_inline]] inline Lanes3 add3(const Vec3& a, const Lanes3& b) {
+  return {a.x() + b.x, a.y() + b.y, a.z() + b.z};
+}
+[[gnu::always_inline]] inline Lanes3 neg3(const Lanes3& a) { return {-a.x, -a.y, -a.z}; }
+// x s (Eigen's v * s and s * v: coefficient times scalar).
+[[gnu::always_inline]] inline Lanes3 scale3(const Lanes3& a, BeltLanes2 s) { return {a.x * s, a.y * s, a.z * s}; }
+[[gnu::always_inline]] inline Lanes3 div3(const Lanes3& a, BeltLanes2 s) { return {a.x / s, a.y / s, a.z / s}; }
+[[gnu::always_inline]] inline Lanes3 cwise3(const Lanes3& a, const Vec3& b) {
+  return {a.x * b.x(), a.y * b.y(), a.z * b.z()};
+}
+[[gnu::always_inline]] inline BeltLanes2 dot3(const Lanes3& a, const Lanes3& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+// Eigen's cross (Geometry/OrthoMethods.h), coefficient by coefficient.
+[[gnu::always_inline]] inline Lanes3 cross3(const Lanes3& a, const Lanes3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+[[gnu::always_inline]] inline Lanes3 rotate_to_body(const Mat3& r, const Lanes3& x) {
+  return {r(0, 0) * x.x + r(1, 0) * x.y + r(2, 0) * x.z, r(0, 1) * x.x + r(1, 1) * x.y + r(2, 1) * x.z,
+          r(0, 2) * x.x + r(1, 2) * x.y + r(2, 2) * x.z};
+}
+[[gnu::always_inline]] inline Lanes3 rotate_to_world(const Mat3& r, const Lanes3& x) {
+  return {r(0, 0) * x.x + r(0, 1) * x.y + r(0, 2) * x.z, r(1, 0) * x.x + r(1, 1) * x.y + r(1, 2) * x.z,
+          r(2, 0) * x.x + r(2, 1) * x.y + r(2, 2) * x.z};
+}
+[[gnu::always_inline]] inline Lanes3 combine(BeltLanes2 alpha, const Lanes3& x, BeltLanes2 beta, const Lanes3& y) {
+  return {alpha * x.x + beta * y.x, alpha * x.y + beta * y.y, alpha * x.z + beta * y.z};
+}
+// arc_point: origin + rho (-c u + s v).
+[[gnu::always_inline]] inline Lanes3 arc_point(const Lanes3& origin, const Lanes3& u, const Lanes3& v, BeltLanes2 rho,
+                                               BeltLanes2 c, BeltLanes2 s) {
+  const BeltLanes2 a = -rho * c, b = rho * s;
+  return {origin.x + (a * u.x + b * v.x), origin.y + (a * u.y + b * v.y), origin.z + (a * u.z + b * v.z)};
+}
+// tangent_angle in two lanes (its branches as selects).
+[[gnu::always_inline]] inline void tangent_angle(BeltLanes2 x, BeltLanes2 y, BeltLanes2 r, BeltLanes2 rho,
+                                                 BeltLanes2* c, BeltLanes2* s) {
+  const BeltLanes2 zero = {0.0, 0.0}, one = {1.0, 1.0};
+  const BeltMask2 pos = r > 0.0, out = r > rho;
+  const BeltLanes2 ir = select2(pos, 1.0 / r, zero);
+  const BeltLanes2 ca = select2(pos, x * ir, one), sa = select2(pos, y * ir, zero);
+  const BeltLanes2 cg = select2(out, rho * ir, one);
+  const BeltLanes2 sg = select2(out, sqrt2((r - rho) * (r + rho)) * ir, zero);
+  *c = ca * cg - sa * sg;
+  *s = sa * cg + ca * sg;
+}
+// tangent_angle_value in two lanes.
+[[gnu::always_inline]] inline BeltLanes2 tangent_angle_value(BeltLanes2 y, BeltLanes2 angle) {
+  const BeltMask2 sign = {static_cast<long long>(0x8000000000000000ULL), static_cast<long long>(0x8000000000000000ULL)};
+  const BeltMask2 y_nonneg = ((BeltMask2)y & sign) == 0;
+  return select2(y_nonneg & (angle < 0.0), angle + 2.0 * kPi, angle);
+}
+
+void wrap_belt_pair_impl(const BeltEllipsoid& e, const RestraintBodyMotion& body, const BeltStrandEnds& s0,
+                         const BeltStrandEnds& s1, BeltPath& out0, BeltPath& out1) {
+  const Lanes3 p2 = lanes3(*s0.p, *s1.p), q2 = lanes3(*s0.q, *s1.q);
+  const Lanes3 side = sub3(lanes3(*s0.c, *s1.c), p2);  // wrap_belt's side c - p
+  const Lanes3 pq = sub3(q2, p2);
+  const BeltLanes2 lpq = sqrt2(dot3(pq, pq));
+  BeltMask2 ok = lpq > 0.0;
+  // The frame, as in wrap_planar (once for both).
+  const Mat3& r = body.rotation;
+  const Vec3 center = body.position + rotate_to_world(r, e.center);
+  const Vec3& a = e.semi_axes;
+  const Vec3 ia = a.cwiseInverse();
+  Lanes3 ps = cwise3(rotate_to_body(r, sub3(p2, center)), ia);
+  Lanes3 qs = cwise3(rotate_to_body(r, sub3(q2, center)), ia);
+  {
+    // only_if_line_cuts; std::clamp(t, 0, 1) as selects (NaN passes through, as there).
+    const Lanes3 d = sub3(qs, ps);
+    const BeltLanes2 t0 = -dot3(ps, d) / dot3(d, d);
+    const BeltLanes2 t1 = select2(t0 < 0.0, BeltLanes2{0.0, 0.0}, t0);
+    const BeltLanes2 t = select2(1.0 < t1, BeltLanes2{1.0, 1.0}, t1);
+    const Lanes3 closest = add3(ps, scale3(d, t));
+    ok &= dot3(closest, closest) < 1.0;
+  }
+  const BeltLanes2 nps2 = dot3(ps, ps), nqs2 = dot3(qs, qs);
+  ps = select3((nps2 < 1.0) & (nps2 > 0.0), div3(ps, sqrt2(nps2)), ps);
+  qs = select3((nqs2 < 1.0) & (nqs2 > 0.0), div3(qs, sqrt2(nqs2)), qs);
+  const Lanes3 sides = cwise3(rotate_to_body(r, side), ia);
+  Lanes3 ea = sub3(qs, ps);
+  ea = scale3(ea, 1.0 / sqrt2(dot3(ea, ea)));
+  Lanes3 ev = sub3(sides, scale3(ea, dot3(sides, ea)));
+  const BeltLanes2 evn = sqrt2(dot3(ev, ev));
+  ok &= evn > 1e-12;
+  ev = scale3(ev, 1.0 / evn);
+  const Lanes3 n = cross3(ea, ev);
+  const BeltLanes2 h = dot3(n, ps);
+  const BeltMask2 sign = {static_cast<long long>(0x8000000000000000ULL), static_cast<long long>(0x8000000000000000ULL)};
+  ok &= ~((BeltLanes2)((BeltMask2)h & ~sign) >= 1.0);  // the plane misses the ellipsoid
+  const BeltLanes2 rho = sqrt2(1.0 - h * h);
+  const Lanes3 m = scale3(n, h);
+  const Lanes3 pm = sub3(ps, m), qm = sub3(qs, m);
+  const BeltLanes2 up = dot3(pm, ea), vp = dot3(pm, ev);
+  const BeltLanes2 uq = dot3(qm, ea), vq = dot3(qm, ev);
+  const BeltLanes2 rp = sqrt2(up * up + vp * vp), rq = sqrt2(uq * uq + vq * vq);
+  BeltLanes2 cp, sp, cw, sw;
+  tangent_angle(-up, vp, rp, rho, &cp, &sp);
+  tangent_angle(uq, vq, rq, rho, &cw, &sw);
+  const BeltLanes2 psi_p = tangent_angle_value(vp, atan2_fast2(sp, cp));
+  const BeltLanes2 psi_q = kPi - tangent_angle_value(vq, atan2_fast2(sw, cw));
+  ok &= psi_q > psi_p;
+  if (!(ok[0] && ok[1])) [[unlikely]] {
+    // A straight strand (or both): wrap_planar's own early returns.
+    out0 = wrap_planar(e, body, *s0.p, *s0.q, *s0.c - *s0.p, true, s0.application_geometry);
+    out1 = wrap_planar(e, body, *s1.p, *s1.q, *s1.c - *s1.p, true, s1.application_geometry);
+    return;
+  }
+  const BeltLanes2 cq = -cw, sq = sw;  // cos and sin of pi - w
+  const Lanes3 origin = add3(center, rotate_to_world(r, cwise3(m, a)));
+  const Lanes3 u = rotate_to_world(r, cwise3(ea, a));
+  const Lanes3 v = rotate_to_world(r, cwise3(ev, a));
+  const Lanes3 lift_p = arc_point(origin, u, v, rho, cp, sp);
+  const Lanes3 lift_q = arc_point(origin, u, v, rho, cq, sq);
+  const Lanes3 tp = combine(sp, u, cp, v);
+  const Lanes3 tq = combine(sq, u, cq, v);
+  const Lanes3 dir_p = scale3(tp, -1.0 / sqrt2(dot3(tp, tp)));
+  const Lanes3 dir_q = scale3(tq, 1.0 / sqrt2(dot3(tq, tq)));
+  const Lanes3 lp = sub3(p2, lift_p), lq = sub3(q2, lift_q);
+  const BeltLanes2 straight_p = sqrt2(dot3(lp, lp)), straight_q = sqrt2(dot3(lq, lq));
+  const Lanes3 t1 = neg3(dir_p);
+  const Lanes3 t1xq = cross3(t1, dir_q);
+  const Lanes3 f = add3(dir_p, dir_q);
+  const BeltLanes2 fu = dot3(f, u), fv = dot3(f, v);
+  const BeltLanes2 turn = atan2_fast2(sqrt2(dot3(t1xq, t1xq)), dot3(t1, dir_q));
+  const BeltLanes2 psi_app = atan2_fast2(-fv, fu);
+  const BeltLanes2 wrap_angle = select2((psi_q - psi_p) > kPi, 2.0 * kPi - turn, turn);
+  // The equal-tension application parameter (branchy: lane by lane), then its point and normal
+  // for both (a lane that does not want them gets wrap_planar's defaults).
+  struct ArcEnds {
+    double psi_p, psi_q, cos_p, sin_p, cos_q, sin_q;
+  };
+  const BeltArcParameter ap0 =
+      application_parameter_from(ArcEnds{psi_p[0], psi_q[0], cp[0], sp[0], cq[0], sq[0]}, fu[0], fv[0], psi_app[0]);
+  const BeltArcParameter ap1 =
+      application_parameter_from(ArcEnds{psi_p[1], psi_q[1], cp[1], sp[1], cq[1], sq[1]}, fu[1], fv[1], psi_app[1]);
+  const BeltLanes2 ac = {ap0.c, ap1.c}, as = {ap0.s, ap1.s};
+  const Lanes3 x = arc_point(origin, u, v, rho, ac, as);
+  const Lanes3 xs = add3(m, combine(-rho * ac, ea, rho * as, ev));
+  const Lanes3 g = rotate_to_world(r, cwise3(xs, ia));
+  const Lanes3 normal = scale3(g, 1.0 / sqrt2(dot3(g, g)));
+  const auto fill = [&](BeltPath& o, int k, const BeltArcParameter& ap, const BeltStrandEnds& sk) {
+    o.wrapped = true;
+    o.rho = rho[k];
+    o.cut_center = lane_of(m, k);
+    o.cut_u = lane_of(ea, k);
+    o.cut_v = lane_of(ev, k);
+    o.psi_p = psi_p[k];
+    o.psi_q = psi_q[k];
+    o.cos_p = cp[k];
+    o.sin_p = sp[k];
+    o.cos_q = cq[k];
+    o.sin_q = sq[k];
+    o.origin = lane_of(origin, k);
+    o.u = lane_of(u, k);
+    o.v = lane_of(v, k);
+    o.lift_p = lane_of(lift_p, k);
+    o.lift_q = lane_of(lift_q, k);
+    o.dir_p = lane_of(dir_p, k);
+    o.dir_q = lane_of(dir_q, k);
+    o.straight_p = straight_p[k];
+    o.straight_q = straight_q[k];
+    o.wrap_angle = wrap_angle[k];
+    o.psi_application = ap.psi;
+    o.cos_application = ap.c;
+    o.sin_application = ap.s;
+    if (sk.application_geometry) {
+      o.application_point = lane_of(x, k);
+      o.normal = lane_of(normal, k);
+    } else {
+      o.application_point = 0.5 * (*sk.p + *sk.q);
+      o.normal = Vec3::Zero();
+    }
+  };
+  fill(out0, 0, ap0, s0);
+  fill(out1, 1, ap1, s1);
+  for (BeltPath* o : {&out0, &out1}) {
+    double arc_p = 0.0, arc_q = 0.0;
+    arc_lengths(*o, o == &out0 ? ap0 : ap1, &arc_p, &arc_q);
+    o->length_p = o->straight_p + arc_p;
+    o->length = o->length_p + arc_q + o->straight_q;
+  }
+}
+
 }  // namespace
 
 double belt_atan2(double y, double x) { return atan2_fast(y, x); }
+
+std::array<double, 2> belt_atan2_pair(double y0, double x0, double y1, double x1) {
+  const BeltLanes2 a = atan2_fast2(BeltLanes2{y0, y1}, BeltLanes2{x0, x1});
+  return {a[0], a[1]};
+}
 
 void belt_small_angle_sincos(double x, double* sn, double* cs) { small_angle_sincos(x, sn, cs); }
 
@@ -540,6 +766,11 @@ BeltPath wrap_belt(const BeltEllipsoid& e, const RestraintBodyMotion& body, cons
 BeltPath wrap_belt_toward(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p, const Vec3& q,
                           const Vec3& side) {
   return wrap_planar(e, body, p, q, side, false);
+}
+
+void wrap_belt_pair(const BeltEllipsoid& e, const RestraintBodyMotion& body, const BeltStrandEnds& s0,
+                    const BeltStrandEnds& s1, BeltPath& out0, BeltPath& out1) {
+  wrap_belt_pair_impl(e, body, s0, s1, out0, out1);
 }
 
 }  // namespace seatsim

@@ -8,6 +8,8 @@
 // ellipse, along the ellipse arc, straight to Q. This is the planar approximation the brief allows
 // in place of a geodesic; docs/restraint.md §2 gives the construction and its limits.
 // World (inertial) frame, SI units (m, rad).
+#include <array>
+
 #include "math/types.hpp"
 
 namespace seatsim {
@@ -79,6 +81,19 @@ Vec3 ellipsoid_center_world(const BeltEllipsoid& e, const RestraintBodyMotion& b
 BeltPath wrap_belt(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p, const Vec3& q,
                    const Vec3& c, bool application_geometry = true);
 
+// wrap_belt's arguments for one strand (by address: the caller's vectors are not copied).
+struct BeltStrandEnds {
+  const Vec3* p;
+  const Vec3* q;
+  const Vec3* c;
+  bool application_geometry;
+};
+// wrap_belt of two strands over the same ellipsoid and body motion (the lap halves on the pelvis)
+// in one two-lane pass: out_k is wrap_belt(e, body, *s_k.p, *s_k.q, *s_k.c, s_k.application_geometry)
+// bit for bit (belt_wrap_speed_test). No allocation.
+void wrap_belt_pair(const BeltEllipsoid& e, const RestraintBodyMotion& body, const BeltStrandEnds& s0,
+                    const BeltStrandEnds& s1, BeltPath& out0, BeltPath& out1);
+
 // Wraps in the plane containing P, Q and the direction `side` (world, need not be unit or
 // orthogonal to PQ) on the side `side` points to.
 BeltPath wrap_belt_toward(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p, const Vec3& q,
@@ -117,6 +132,9 @@ void belt_small_angle_sincos(double x, double* sn, double* cs);
 // atan2(y, x) by Cephes' rational approximation (Moshier), within about 2 ulp of libm's (checked
 // in belt_wrap_speed_test), a third of its cost here; the wrap's angles use it.
 double belt_atan2(double y, double x);
+// belt_atan2 of (y0, x0) and (y1, x1) at once, as the wrap takes its angles (two SSE2 lanes): each
+// result bit for bit belt_atan2's (belt_wrap_speed_test).
+std::array<double, 2> belt_atan2_pair(double y0, double x0, double y1, double x1);
 // Velocity of the material point of the segment at world point x, m/s.
 Vec3 body_point_velocity(const RestraintBodyMotion& body, const Vec3& x);
 

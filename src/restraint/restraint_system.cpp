@@ -169,23 +169,44 @@ class SectionSolver {
   double rate1_, rate2_, rate_;
 };
 
-}  // namespace
+// What a section's wrap needs besides its buckle-side end: the contact point C (world), the
+// start G of the wrapped part (its guide, or the anchor P) with its velocity, the straight piece
+// P -> G (length, unit direction G -> P) and whether the tensions either side are equal.
+struct SectionEnds {
+  Vec3 contact, g, vg, e_ga;
+  double lag = 0.0;
+  bool equal_tensions = false;
+};
 
-void compute_section_forces(const BeltSectionModel& m, const BeltSectionState& s, const BeltEllipsoid& surface,
-                      const RestraintBodyMotion& body, const Vec3& p, const Vec3& vp, const Vec3& q, const Vec3& vq,
-                            BeltSectionForces& out, double* stiffness, double* straight_q) {
-  const Vec3 contact = body.position + body.rotation * s.contact;
+SectionEnds section_ends(const BeltSectionModel& m, const BeltSectionState& s, const RestraintBodyMotion& body,
+                         const Vec3& p, const Vec3& vp) {
+  SectionEnds w;
+  w.contact = body.position + body.rotation * s.contact;
   // A guided strap wraps from its guide G; the straight piece anchor -> G is added to the anchor
   // side (same tension: the guide is a frictionless slip ring).
-  const Vec3 g = m.guided ? Vec3(body.position + body.rotation * m.guide) : p;
-  const Vec3 vg = m.guided ? body_point_velocity(body, g) : vp;
-  const double lag = m.guided ? (p - g).norm() : 0.0;
-  const Vec3 e_ga = lag > 0.0 ? Vec3((p - g) / lag) : Vec3::Zero();
+  w.g = m.guided ? Vec3(body.position + body.rotation * m.guide) : p;
+  w.vg = m.guided ? body_point_velocity(body, w.g) : vp;
+  w.lag = m.guided ? (p - w.g).norm() : 0.0;
+  w.e_ga = w.lag > 0.0 ? Vec3((p - w.g) / w.lag) : Vec3::Zero();
   // Equal tensions either side (no friction on the body, or a free reel holding the strap at its
   // retraction force) load the body at the wrap's own application point; otherwise the point
   // for the unequal tensions is found below, and the wrap skips its equal-tension one.
-  const bool equal_tensions = m.webbing.friction <= 0.0 || (m.reel.present && !s.reel.locked);
-  BeltPath path = wrap_belt(surface, body, g, q, contact, equal_tensions);
+  w.equal_tensions = m.webbing.friction <= 0.0 || (m.reel.present && !s.reel.locked);
+  return w;
+}
+
+// compute_section_forces from the section's wrap `path` (wrap_belt(surface, body, ends.g, q,
+// ends.contact, ends.equal_tensions)); `path` is extended by the guided piece.
+void section_forces_on_path(const BeltSectionModel& m, const BeltSectionState& s, const BeltEllipsoid& surface,
+                            const RestraintBodyMotion& body, const Vec3& vp, const Vec3& vq,
+                            const SectionEnds& ends, BeltPath& path, BeltSectionForces& out, double* stiffness,
+                            double* straight_q) {
+  const Vec3& contact = ends.contact;
+  const Vec3& g = ends.g;
+  const Vec3& vg = ends.vg;
+  const double lag = ends.lag;
+  const Vec3& e_ga = ends.e_ga;
+  const bool equal_tensions = ends.equal_tensions;
   // The equal-tension application point of a wrap that skipped it, from the stored cos and sin.
   auto equal_tension_point = [&path] {
     return belt_arc_point(path, BeltArcParameter{path.psi_application, path.cos_application, path.sin_application});
@@ -289,6 +310,16 @@ void compute_section_forces(const BeltSectionModel& m, const BeltSectionState& s
   *stiffness = (m.reel.present && !s.reel.locked) ? 0.0 : std::max(0.0, dt2 / kDl);
 }
 
+}  // namespace
+
+void compute_section_forces(const BeltSectionModel& m, const BeltSectionState& s, const BeltEllipsoid& surface,
+                            const RestraintBodyMotion& body, const Vec3& p, const Vec3& vp, const Vec3& q, const Vec3& vq,
+                            BeltSectionForces& out, double* stiffness, double* straight_q) {
+  const SectionEnds ends = section_ends(m, s, body, p, vp);
+  BeltPath path = wrap_belt(surface, body, ends.g, q, ends.contact, ends.equal_tensions);
+  section_forces_on_path(m, s, surface, body, vp, vq, ends, path, out, stiffness, straight_q);
+}
+
 bool section_active(RestraintConfiguration c, int section) {
   switch (section) {
     case kLapLeftSection:
@@ -370,6 +401,26 @@ Vec3 sum_section_pulls(const RestraintModel& m, const RestraintState& s, const R
                        std::array<BeltSectionForces, kBeltSectionCount>& sections, Mat3* jacobian, double* sum_t,
                        const std::array<Vec3, 2>* edges = nullptr) {
   const Vec3 vb = body_point_velocity(in.pelvis, b);
+  // The lap halves wrap the same body (the pelvis): both wraps in one two-lane pass
+  // (wrap_belt_pair, bit for bit the section-by-section wraps).
+  const BeltSectionModel& lap_l = m.sections[kLapLeftSection];
+  const BeltSectionModel& lap_r = m.sections[kLapRightSection];
+  const bool paired = section_active(m.configuration, kLapLeftSection) &&
+                      section_active(m.configuration, kLapRightSection) && lap_l.body == lap_r.body;
+  std::array<SectionEnds, 2> lap_ends;
+  std::array<BeltPath, 2> lap_paths;
+  if (paired) {
+    const RestraintBodyMotion& body = motion_of(in, lap_l.body);
+    for (int k = 0; k < 2; ++k) {
+      const BeltSectionModel& sm = m.sections[k];
+      lap_ends[k] = section_ends(sm, s.sections[k], body, in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor]);
+    }
+    const BeltStrandEnds s0{&lap_ends[0].g, edges != nullptr ? &(*edges)[0] : &b, &lap_ends[0].contact,
+                            lap_ends[0].equal_tensions};
+    const BeltStrandEnds s1{&lap_ends[1].g, edges != nullptr ? &(*edges)[1] : &b, &lap_ends[1].contact,
+                            lap_ends[1].equal_tensions};
+    wrap_belt_pair(surface_of(m, lap_l.body), body, s0, s1, lap_paths[0], lap_paths[1]);
+  }
   Vec3 r = Vec3::Zero();
   Mat3 j = Mat3::Zero();
   double total = 0.0;
@@ -386,9 +437,15 @@ Vec3 sum_section_pulls(const RestraintModel& m, const RestraintState& s, const R
     const bool linearise = jacobian != nullptr;  // the stiffness difference only when asked for
     const bool at_edge = edges != nullptr && i < kShoulderSection;
     const Vec3& q = at_edge ? (*edges)[i] : b;
-    compute_section_forces(sm, s.sections[i], surface_of(m, sm.body), motion_of(in, sm.body),
-                           in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor], q,
-                           at_edge ? body_point_velocity(in.pelvis, q) : vb, f, linearise ? &k : nullptr, &lq);
+    const Vec3 vq = at_edge ? body_point_velocity(in.pelvis, q) : vb;
+    if (paired && i < kShoulderSection)
+      section_forces_on_path(sm, s.sections[i], surface_of(m, sm.body), motion_of(in, sm.body),
+                             in.anchor_velocity[sm.anchor], vq, lap_ends[i], lap_paths[i], f,
+                             linearise ? &k : nullptr, &lq);
+    else
+      compute_section_forces(sm, s.sections[i], surface_of(m, sm.body), motion_of(in, sm.body),
+                             in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor], q, vq, f,
+                             linearise ? &k : nullptr, &lq);
     r += f.buckle_force;
     total += f.tension_buckle;
     if (!linearise) continue;

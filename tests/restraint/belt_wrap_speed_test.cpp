@@ -4,10 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -54,6 +59,128 @@ TEST(BeltWrapSpeed, FastAtan2AgreesWithLibmToTwoUlp) {
       EXPECT_NEAR(belt_atan2(y, x), r, 4.5e-16 * std::abs(r)) << y << " " << x;
       EXPECT_EQ(std::signbit(belt_atan2(y, x)), std::signbit(r)) << y << " " << x;
     }
+}
+
+// belt_atan2_pair replaces the wrap's scalar belt_atan2 calls two at a time: each lane must be
+// belt_atan2's result bit for bit (and so std::atan2's where belt_atan2 defers to it: both zero,
+// infinite, NaN), whatever the other lane holds. Independent answer: the scalar function.
+std::uint64_t atan2_bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+
+void expect_pair_matches_scalar(double y0, double x0, double y1, double x1) {
+  const std::array<double, 2> a = belt_atan2_pair(y0, x0, y1, x1);
+  ASSERT_EQ(atan2_bits(a[0]), atan2_bits(belt_atan2(y0, x0))) << y0 << " " << x0 << " | " << y1 << " " << x1;
+  ASSERT_EQ(atan2_bits(a[1]), atan2_bits(belt_atan2(y1, x1))) << y0 << " " << x0 << " | " << y1 << " " << x1;
+}
+
+TEST(BeltWrapSpeed, PairedAtan2IsTheScalarOneLaneByLane) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  constexpr double kMin = std::numeric_limits<double>::min();         // smallest normal
+  constexpr double kDen = std::numeric_limits<double>::denorm_min();  // smallest subnormal
+  constexpr double kMax = std::numeric_limits<double>::max();
+  // Signed zeros, infinities, NaN (both signs), subnormals, the normal range's ends, the
+  // reduction boundaries (t = 0.66 and t = 1: |y| = |x|) and ordinary values, each with both signs.
+  std::vector<double> v;
+  for (double a : {0.0, kInf, kNaN, kDen, 1e-310, kMin, 0.66, 1.0, 1.5, 1e300, kMax, 3.0e-8})
+    for (double sg : {1.0, -1.0}) v.push_back(std::copysign(a, sg));
+  std::vector<std::array<double, 2>> args;  // (y, x)
+  for (double y : v)
+    for (double x : v) args.push_back({y, x});
+  // Every special argument pair beside every other in the other lane.
+  for (const auto& a : args)
+    for (const auto& b : args) expect_pair_matches_scalar(a[0], a[1], b[0], b[1]);
+  // The zeros' conventions themselves (atan2(+-0, -0) = +-pi, atan2(+-0, +0) = +-0) via libm.
+  for (double y : {0.0, -0.0})
+    for (double x : {0.0, -0.0}) {
+      const std::array<double, 2> a = belt_atan2_pair(y, x, 1.0, 1.0);
+      EXPECT_EQ(atan2_bits(a[0]), atan2_bits(std::atan2(y, x))) << y << " " << x;
+    }
+  // Dense random sample: arbitrary bit patterns (every exponent, subnormals, infinities, NaNs) and
+  // the wrap's range (magnitudes 1e-3..1e3, both signs), the two lanes drawn independently.
+  std::mt19937_64 g(29);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 400000; ++k) {
+    const double y0 = std::bit_cast<double>(g()), x0 = std::bit_cast<double>(g());
+    const double y1 = u(g) * std::pow(10.0, 3.0 * u(g)), x1 = u(g) * std::pow(10.0, 3.0 * u(g));
+    expect_pair_matches_scalar(y0, x0, y1, x1);
+    expect_pair_matches_scalar(y1, x1, y0, x0);
+    expect_pair_matches_scalar(x1, y1, x0, y0);
+  }
+  // Near-equal arguments (t just either side of 1 and of 0.66).
+  for (int k = 0; k < 100000; ++k) {
+    const double x = u(g) * std::pow(10.0, 3.0 * u(g));
+    const double y0 = std::nextafter(x, 2.0 * x), y1 = 0.66 * x * (1.0 + 1e-15 * u(g));
+    expect_pair_matches_scalar(y0, x, -y1, x);
+  }
+}
+
+// wrap_belt_pair (the lap halves in one two-lane pass) against wrap_belt strand by strand: every
+// field bit for bit, over random strand pairs on a shared ellipsoid and body motion, with ends
+// far out, near and inside the body (so one strand or both straight, ends projected onto the
+// surface), each with and without its application geometry. Independent answer: the scalar wrap.
+void expect_same_path(const BeltPath& a, const BeltPath& b, const std::string& what) {
+  const auto same = [&](double x, double y, const char* name) {
+    EXPECT_EQ(atan2_bits(x), atan2_bits(y)) << what << " " << name << ": " << x << " vs " << y;
+  };
+  const auto same3 = [&](const Vec3& x, const Vec3& y, const char* name) {
+    for (int i = 0; i < 3; ++i) same(x[i], y[i], name);
+  };
+  EXPECT_EQ(a.wrapped, b.wrapped) << what;
+  same(a.length, b.length, "length");
+  same(a.length_p, b.length_p, "length_p");
+  same(a.straight_p, b.straight_p, "straight_p");
+  same(a.straight_q, b.straight_q, "straight_q");
+  same(a.wrap_angle, b.wrap_angle, "wrap_angle");
+  same3(a.lift_p, b.lift_p, "lift_p");
+  same3(a.lift_q, b.lift_q, "lift_q");
+  same3(a.dir_p, b.dir_p, "dir_p");
+  same3(a.dir_q, b.dir_q, "dir_q");
+  same3(a.application_point, b.application_point, "application_point");
+  same3(a.normal, b.normal, "normal");
+  same3(a.origin, b.origin, "origin");
+  same3(a.u, b.u, "u");
+  same3(a.v, b.v, "v");
+  same(a.rho, b.rho, "rho");
+  same3(a.cut_center, b.cut_center, "cut_center");
+  same3(a.cut_u, b.cut_u, "cut_u");
+  same3(a.cut_v, b.cut_v, "cut_v");
+  same(a.psi_p, b.psi_p, "psi_p");
+  same(a.psi_q, b.psi_q, "psi_q");
+  same(a.psi_application, b.psi_application, "psi_application");
+  same(a.cos_p, b.cos_p, "cos_p");
+  same(a.sin_p, b.sin_p, "sin_p");
+  same(a.cos_q, b.cos_q, "cos_q");
+  same(a.sin_q, b.sin_q, "sin_q");
+  same(a.cos_application, b.cos_application, "cos_application");
+  same(a.sin_application, b.sin_application, "sin_application");
+}
+
+TEST(BeltWrapSpeed, PairedWrapIsTheScalarWrapStrandByStrand) {
+  std::mt19937_64 g(31);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int both_wrapped = 0, one_straight = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double spread = k % 4 == 0 ? 0.15 : k % 4 == 1 ? 0.3 : k % 4 == 2 ? 0.5 : 2.0;
+    const RandomStrand a = random_strand(g, spread);
+    RandomStrand b = random_strand(g, spread);
+    b.e = a.e;  // the shared body
+    b.body = a.body;
+    if (k % 5 == 0) b.q = a.q;  // the lap halves' common buckle
+    const std::array<bool, 2> geometry = {k % 3 != 0, k % 7 != 0};
+    std::array<BeltPath, 2> pair;
+    wrap_belt_pair(a.e, a.body, BeltStrandEnds{&a.p, &a.q, &a.c, geometry[0]}, BeltStrandEnds{&b.p, &b.q, &b.c, geometry[1]},
+                   pair[0], pair[1]);
+    const BeltPath pa = wrap_belt(a.e, a.body, a.p, a.q, a.c, geometry[0]);
+    const BeltPath pb = wrap_belt(b.e, b.body, b.p, b.q, b.c, geometry[1]);
+    expect_same_path(pair[0], pa, "strand 0 of " + std::to_string(k));
+    expect_same_path(pair[1], pb, "strand 1 of " + std::to_string(k));
+    if (::testing::Test::HasFailure()) break;
+    both_wrapped += pa.wrapped && pb.wrapped;
+    one_straight += pa.wrapped != pb.wrapped;
+  }
+  // Both branches of the pair (the two-lane pass and the fall-back) were exercised.
+  EXPECT_GT(both_wrapped, 2000);
+  EXPECT_GT(one_straight, 2000);
 }
 
 TEST(BeltWrapSpeed, SmallAngleSinCosAgreeWithLibmOnTheArcRulesRange) {
