@@ -10,7 +10,7 @@ simulation:
   duration: 0.2 s          # covers the pulse (0.1 s) and the occupant's rebound
   output_interval: 0.5 ms
   # The paper used Adams-Moulton; both integrators complete this case and agree within 0.1 %
-  # (docs/validation.md "Numerical convergence"), at about the same cost (1.27e9 instructions).
+  # (docs/validation.md "Numerical convergence"), at about the same cost (docs/performance.md).
   integrator: dormand_prince
 crash:
   pulse:
