@@ -86,7 +86,10 @@ inline double arc_length_rule(const ArcMetric& g, double rho, double a, double c
   return rho * 0.5 * h * sum;
 }
 
-ArcMetric arc_metric(const BeltPath& path) {
+// `path`: a BeltPath, or anything with its u, v, rho, psi_p, psi_q and their cos and sin (the
+// paired wrap's ArcView, read before its BeltPaths are built).
+template <class Path>
+ArcMetric arc_metric(const Path& path) {
   return ArcMetric{path.u.squaredNorm(), path.v.squaredNorm(), path.u.dot(path.v)};
 }
 
@@ -95,7 +98,8 @@ double arc_length_from(const BeltPath& path, double a, double ca, double sa, dou
 }
 
 // Both arcs by arc_length_rule (kept out of line: the rarer case of a multi-panel arc).
-[[gnu::noinline]] void arc_lengths_by_panels(const BeltPath& path, const BeltArcParameter& ap, double* arc_p,
+template <class Path>
+[[gnu::noinline]] void arc_lengths_by_panels(const Path& path, const BeltArcParameter& ap, double* arc_p,
                                              double* arc_q) {
   const ArcMetric g = arc_metric(path);
   *arc_p = arc_length_rule(g, path.rho, path.psi_p, path.cos_p, path.sin_p, ap.psi);
@@ -108,7 +112,8 @@ double arc_length_from(const BeltPath& path, double a, double ca, double sa, dou
 // and each half panel's cos and sin from its ends' (angle subtraction gives the arc's; it is at
 // most a quarter turn, so its cosine is >= 0.7 and the half's comes from its root) instead of the
 // series. Differs from two arc_length_rule calls by round-off.
-void arc_lengths(const BeltPath& path, const BeltArcParameter& ap, double* arc_p, double* arc_q) {
+template <class Path>
+void arc_lengths(const Path& path, const BeltArcParameter& ap, double* arc_p, double* arc_q) {
   const ArcMetric g = arc_metric(path);
   const double h1 = ap.psi - path.psi_p, h2 = path.psi_q - ap.psi;
   if (h1 > 0.0 && h2 > 0.0 && h1 <= kPanel && h2 <= kPanel) {
@@ -522,8 +527,14 @@ struct Lanes3 {
   return select2(y_nonneg & (angle < 0.0), angle + 2.0 * kPi, angle);
 }
 
-void wrap_belt_pair_impl(const BeltEllipsoid& e, const RestraintBodyMotion& body, const BeltStrandEnds& s0,
-                         const BeltStrandEnds& s1, BeltPath& out0, BeltPath& out1) {
+// What arc_lengths reads of one strand's wrapped path.
+struct ArcView {
+  Vec3 u, v;
+  double rho, psi_p, psi_q, cos_p, sin_p, cos_q, sin_q;
+};
+
+std::array<BeltPath, 2> wrap_belt_pair_impl(const BeltEllipsoid& e, const RestraintBodyMotion& body,
+                                            const BeltStrandEnds& s0, const BeltStrandEnds& s1) {
   const Lanes3 p2 = lanes3(*s0.p, *s1.p), q2 = lanes3(*s0.q, *s1.q);
   const Lanes3 side = sub3(lanes3(*s0.c, *s1.c), p2);  // wrap_belt's side c - p
   const Lanes3 pq = sub3(q2, p2);
@@ -573,9 +584,8 @@ void wrap_belt_pair_impl(const BeltEllipsoid& e, const RestraintBodyMotion& body
   ok &= psi_q > psi_p;
   if (!(ok[0] && ok[1])) [[unlikely]] {
     // A straight strand (or both): wrap_planar's own early returns.
-    out0 = wrap_planar(e, body, *s0.p, *s0.q, *s0.c - *s0.p, true, s0.application_geometry);
-    out1 = wrap_planar(e, body, *s1.p, *s1.q, *s1.c - *s1.p, true, s1.application_geometry);
-    return;
+    return {wrap_planar(e, body, *s0.p, *s0.q, *s0.c - *s0.p, true, s0.application_geometry),
+            wrap_planar(e, body, *s1.p, *s1.q, *s1.c - *s1.p, true, s1.application_geometry)};
   }
   const BeltLanes2 cq = -cw, sq = sw;  // cos and sin of pi - w
   const Lanes3 origin = add3(center, rotate_to_world(r, cwise3(m, a)));
@@ -610,47 +620,88 @@ void wrap_belt_pair_impl(const BeltEllipsoid& e, const RestraintBodyMotion& body
   const Lanes3 xs = add3(m, combine(-rho * ac, ea, rho * as, ev));
   const Lanes3 g = rotate_to_world(r, cwise3(xs, ia));
   const Lanes3 normal = scale3(g, 1.0 / sqrt2(dot3(g, g)));
-  const auto fill = [&](BeltPath& o, int k, const BeltArcParameter& ap, const BeltStrandEnds& sk) {
-    o.wrapped = true;
-    o.rho = rho[k];
-    o.cut_center = lane_of(m, k);
-    o.cut_u = lane_of(ea, k);
-    o.cut_v = lane_of(ev, k);
-    o.psi_p = psi_p[k];
-    o.psi_q = psi_q[k];
-    o.cos_p = cp[k];
-    o.sin_p = sp[k];
-    o.cos_q = cq[k];
-    o.sin_q = sq[k];
-    o.origin = lane_of(origin, k);
-    o.u = lane_of(u, k);
-    o.v = lane_of(v, k);
-    o.lift_p = lane_of(lift_p, k);
-    o.lift_q = lane_of(lift_q, k);
-    o.dir_p = lane_of(dir_p, k);
-    o.dir_q = lane_of(dir_q, k);
-    o.straight_p = straight_p[k];
-    o.straight_q = straight_q[k];
-    o.wrap_angle = wrap_angle[k];
-    o.psi_application = ap.psi;
-    o.cos_application = ap.c;
-    o.sin_application = ap.s;
-    if (sk.application_geometry) {
-      o.application_point = lane_of(x, k);
-      o.normal = lane_of(normal, k);
-    } else {
-      o.application_point = 0.5 * (*sk.p + *sk.q);
-      o.normal = Vec3::Zero();
-    }
-  };
-  fill(out0, 0, ap0, s0);
-  fill(out1, 1, ap1, s1);
-  for (BeltPath* o : {&out0, &out1}) {
+  // Each strand's path built in place (designated initialisers, every field once: no cleared
+  // BeltPath to overwrite), its arc lengths first from the lanes.
+  const auto make = [&](int k, const BeltArcParameter& ap, const BeltStrandEnds& sk) {
+    const ArcView arc{lane_of(u, k), lane_of(v, k), rho[k], psi_p[k], psi_q[k], cp[k], sp[k], cq[k], sq[k]};
     double arc_p = 0.0, arc_q = 0.0;
-    arc_lengths(*o, o == &out0 ? ap0 : ap1, &arc_p, &arc_q);
-    o->length_p = o->straight_p + arc_p;
-    o->length = o->length_p + arc_q + o->straight_q;
+    arc_lengths(arc, ap, &arc_p, &arc_q);
+    const double length_p = straight_p[k] + arc_p;
+    return BeltPath{.wrapped = true,
+                    .length = length_p + arc_q + straight_q[k],
+                    .length_p = length_p,
+                    .straight_p = straight_p[k],
+                    .straight_q = straight_q[k],
+                    .wrap_angle = wrap_angle[k],
+                    .lift_p = lane_of(lift_p, k),
+                    .lift_q = lane_of(lift_q, k),
+                    .dir_p = lane_of(dir_p, k),
+                    .dir_q = lane_of(dir_q, k),
+                    .application_point = sk.application_geometry ? lane_of(x, k) : Vec3(0.5 * (*sk.p + *sk.q)),
+                    .normal = sk.application_geometry ? lane_of(normal, k) : Vec3(Vec3::Zero()),
+                    .origin = lane_of(origin, k),
+                    .u = arc.u,
+                    .v = arc.v,
+                    .rho = rho[k],
+                    .cut_center = lane_of(m, k),
+                    .cut_u = lane_of(ea, k),
+                    .cut_v = lane_of(ev, k),
+                    .psi_p = psi_p[k],
+                    .psi_q = psi_q[k],
+                    .psi_application = ap.psi,
+                    .cos_p = cp[k],
+                    .sin_p = sp[k],
+                    .cos_q = cq[k],
+                    .sin_q = sq[k],
+                    .cos_application = ap.c,
+                    .sin_application = ap.s};
+  };
+  return {make(0, ap0, s0), make(1, ap1, s1)};
+}
+
+// belt_application_direction and belt_arc_normal, inlined into their public forms and into
+// belt_application_geometry (one call for the application point and its normal).
+[[gnu::always_inline]] inline BeltArcParameter application_direction(const BeltPath& path, const Vec3& force) {
+  const double fu = dot3(force, path.u);
+  const double fv = dot3(force, path.v);
+  const double n = std::sqrt(fu * fu + fv * fv);
+  if (!(n > 0.0)) {
+    const BeltArcParameter a = application_parameter(path, force);
+    return BeltArcParameter{0.0, a.c, a.s};
   }
+  // The root (cos, sin) of belt_application, and on the side where the belt pushes into the body.
+  const double in = 1.0 / n;
+  double c = fu * in, s = -fv * in;
+  if (-c * fu + s * fv > 0.0) {
+    c = -c;
+    s = -s;
+  }
+  // On the arc psi_p -> psi_q (counter-clockwise, span in (0, 2 pi))? With sin(X - P) and
+  // sin(Q - X) from cross products: a span up to a half turn holds X where both are >= 0; a
+  // longer one misses only where both are < 0.
+  const double after_p = path.cos_p * s - path.sin_p * c;
+  const double before_q = c * path.sin_q - s * path.cos_q;
+  const bool on_arc = (path.psi_q - path.psi_p) > kPi ? !(after_p < 0.0 && before_q < 0.0)
+                                                      : (after_p >= 0.0 && before_q >= 0.0);
+  if (!on_arc) {
+    // Off the arc: the nearer end (the larger cosine of the angle to it), as belt_application's clamp.
+    if (c * path.cos_p + s * path.sin_p >= c * path.cos_q + s * path.sin_q) {
+      c = path.cos_p;
+      s = path.sin_p;
+    } else {
+      c = path.cos_q;
+      s = path.sin_q;
+    }
+  }
+  return BeltArcParameter{0.0, c, s};
+}
+
+[[gnu::always_inline]] inline Vec3 arc_normal(const BeltEllipsoid& e, const RestraintBodyMotion& body,
+                                              const BeltPath& path, const BeltArcParameter& a) {
+  // The gradient of |S^-1 x'| at the image point x' (unit): R S^-1 x' (as in the wrap).
+  const Vec3 xs = path.cut_center + combine(-path.rho * a.c, path.cut_u, path.rho * a.s, path.cut_v);
+  const Vec3 g = rotate_to_world(body.rotation, xs.cwiseQuotient(e.semi_axes));
+  return g * (1.0 / std::sqrt(dot3(g, g)));
 }
 
 }  // namespace
@@ -715,45 +766,22 @@ Vec3 belt_application_point(const BeltPath& path, const Vec3& force) {
 
 Vec3 belt_arc_normal(const BeltEllipsoid& e, const RestraintBodyMotion& body, const BeltPath& path,
                      const BeltArcParameter& a) {
-  // The gradient of |S^-1 x'| at the image point x' (unit): R S^-1 x' (as in the wrap).
-  const Vec3 xs = path.cut_center + combine(-path.rho * a.c, path.cut_u, path.rho * a.s, path.cut_v);
-  const Vec3 g = rotate_to_world(body.rotation, xs.cwiseQuotient(e.semi_axes));
-  return g * (1.0 / std::sqrt(dot3(g, g)));
+  return arc_normal(e, body, path, a);
 }
 
 BeltArcParameter belt_application_direction(const BeltPath& path, const Vec3& force) {
-  const double fu = dot3(force, path.u);
-  const double fv = dot3(force, path.v);
-  const double n = std::sqrt(fu * fu + fv * fv);
-  if (!(n > 0.0)) {
-    const BeltArcParameter a = belt_application(path, force);
-    return BeltArcParameter{0.0, a.c, a.s};
-  }
-  // The root (cos, sin) of belt_application, and on the side where the belt pushes into the body.
-  const double in = 1.0 / n;
-  double c = fu * in, s = -fv * in;
-  if (-c * fu + s * fv > 0.0) {
-    c = -c;
-    s = -s;
-  }
-  // On the arc psi_p -> psi_q (counter-clockwise, span in (0, 2 pi))? With sin(X - P) and
-  // sin(Q - X) from cross products: a span up to a half turn holds X where both are >= 0; a
-  // longer one misses only where both are < 0.
-  const double after_p = path.cos_p * s - path.sin_p * c;
-  const double before_q = c * path.sin_q - s * path.cos_q;
-  const bool on_arc = (path.psi_q - path.psi_p) > kPi ? !(after_p < 0.0 && before_q < 0.0)
-                                                      : (after_p >= 0.0 && before_q >= 0.0);
-  if (!on_arc) {
-    // Off the arc: the nearer end (the larger cosine of the angle to it), as belt_application's clamp.
-    if (c * path.cos_p + s * path.sin_p >= c * path.cos_q + s * path.sin_q) {
-      c = path.cos_p;
-      s = path.sin_p;
-    } else {
-      c = path.cos_q;
-      s = path.sin_q;
-    }
-  }
-  return BeltArcParameter{0.0, c, s};
+  return application_direction(path, force);
+}
+
+BeltArcGeometry belt_arc_geometry(const BeltEllipsoid& e, const RestraintBodyMotion& body, const BeltPath& path,
+                                  const BeltArcParameter& a) {
+  return BeltArcGeometry{arc_point(path, a.c, a.s), arc_normal(e, body, path, a)};
+}
+
+BeltArcGeometry belt_application_geometry(const BeltEllipsoid& e, const RestraintBodyMotion& body,
+                                          const BeltPath& path, const Vec3& force) {
+  const BeltArcParameter a = application_direction(path, force);
+  return BeltArcGeometry{arc_point(path, a.c, a.s), arc_normal(e, body, path, a)};
 }
 
 double belt_application_parameter(const BeltPath& path, const Vec3& force) { return belt_application(path, force).psi; }
@@ -768,9 +796,9 @@ BeltPath wrap_belt_toward(const BeltEllipsoid& e, const RestraintBodyMotion& bod
   return wrap_planar(e, body, p, q, side, false);
 }
 
-void wrap_belt_pair(const BeltEllipsoid& e, const RestraintBodyMotion& body, const BeltStrandEnds& s0,
-                    const BeltStrandEnds& s1, BeltPath& out0, BeltPath& out1) {
-  wrap_belt_pair_impl(e, body, s0, s1, out0, out1);
+std::array<BeltPath, 2> wrap_belt_pair(const BeltEllipsoid& e, const RestraintBodyMotion& body,
+                                       const BeltStrandEnds& s0, const BeltStrandEnds& s1) {
+  return wrap_belt_pair_impl(e, body, s0, s1);
 }
 
 }  // namespace seatsim

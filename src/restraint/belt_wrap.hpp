@@ -89,10 +89,11 @@ struct BeltStrandEnds {
   bool application_geometry;
 };
 // wrap_belt of two strands over the same ellipsoid and body motion (the lap halves on the pelvis)
-// in one two-lane pass: out_k is wrap_belt(e, body, *s_k.p, *s_k.q, *s_k.c, s_k.application_geometry)
-// bit for bit (belt_wrap_speed_test). No allocation.
-void wrap_belt_pair(const BeltEllipsoid& e, const RestraintBodyMotion& body, const BeltStrandEnds& s0,
-                    const BeltStrandEnds& s1, BeltPath& out0, BeltPath& out1);
+// in one two-lane pass: element k is wrap_belt(e, body, *s_k.p, *s_k.q, *s_k.c, s_k.application_geometry)
+// bit for bit (belt_wrap_speed_test). Returned by value (built in the caller's object, not
+// cleared and overwritten). No allocation.
+std::array<BeltPath, 2> wrap_belt_pair(const BeltEllipsoid& e, const RestraintBodyMotion& body,
+                                       const BeltStrandEnds& s0, const BeltStrandEnds& s1);
 
 // Wraps in the plane containing P, Q and the direction `side` (world, need not be unit or
 // orthogonal to PQ) on the side `side` points to.
@@ -120,6 +121,17 @@ BeltArcParameter belt_application_direction(const BeltPath& path, const Vec3& fo
 // unit-sphere image (the ellipsoid_normal of that point, to round-off, without mapping it back).
 Vec3 belt_arc_normal(const BeltEllipsoid& e, const RestraintBodyMotion& body, const BeltPath& path,
                      const BeltArcParameter& a);
+// An arc point and the outward unit surface normal there.
+struct BeltArcGeometry {
+  Vec3 point;
+  Vec3 normal;
+};
+// {belt_arc_point(path, a), belt_arc_normal(e, body, path, a)} in one call (the same operations).
+BeltArcGeometry belt_arc_geometry(const BeltEllipsoid& e, const RestraintBodyMotion& body, const BeltPath& path,
+                                  const BeltArcParameter& a);
+// belt_arc_geometry at belt_application_direction(path, force), in one call (the same operations).
+BeltArcGeometry belt_application_geometry(const BeltEllipsoid& e, const RestraintBodyMotion& body,
+                                          const BeltPath& path, const Vec3& force);
 // Outward unit surface normal of the ellipsoid at world point x (x on or near the surface).
 Vec3 ellipsoid_normal(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& x);
 // Level-set value |S^-1 R^T (x - c)| - 1 (< 0 inside) and its world gradient.

@@ -281,11 +281,14 @@ void section_forces_on_path(const BeltSectionModel& m, const BeltSectionState& s
       out.application_point = path.application_point;
       out.contact_normal = path.normal;
     } else {
-      const BeltArcParameter at =
-          t.t1 == t.t2 ? BeltArcParameter{path.psi_application, path.cos_application, path.sin_application}
-                       : belt_application_direction(path, out.body_force);
-      out.application_point = belt_arc_point(path, at);
-      out.contact_normal = belt_arc_normal(surface, body, path, at);
+      // The point and its normal in one call.
+      const BeltArcGeometry at =
+          t.t1 == t.t2 ? belt_arc_geometry(surface, body, path,
+                                           BeltArcParameter{path.psi_application, path.cos_application,
+                                                            path.sin_application})
+                       : belt_application_geometry(surface, body, path, out.body_force);
+      out.application_point = at.point;
+      out.contact_normal = at.normal;
     }
     // Across the belt on the surface: the plane normal's tangential part (turning the plane
     // about PQ moves the belt this way).
@@ -407,20 +410,21 @@ Vec3 sum_section_pulls(const RestraintModel& m, const RestraintState& s, const R
   const BeltSectionModel& lap_r = m.sections[kLapRightSection];
   const bool paired = section_active(m.configuration, kLapLeftSection) &&
                       section_active(m.configuration, kLapRightSection) && lap_l.body == lap_r.body;
-  std::array<SectionEnds, 2> lap_ends;
-  std::array<BeltPath, 2> lap_paths;
-  if (paired) {
-    const RestraintBodyMotion& body = motion_of(in, lap_l.body);
-    for (int k = 0; k < 2; ++k) {
-      const BeltSectionModel& sm = m.sections[k];
-      lap_ends[k] = section_ends(sm, s.sections[k], body, in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor]);
-    }
-    const BeltStrandEnds s0{&lap_ends[0].g, edges != nullptr ? &(*edges)[0] : &b, &lap_ends[0].contact,
-                            lap_ends[0].equal_tensions};
-    const BeltStrandEnds s1{&lap_ends[1].g, edges != nullptr ? &(*edges)[1] : &b, &lap_ends[1].contact,
-                            lap_ends[1].equal_tensions};
-    wrap_belt_pair(surface_of(m, lap_l.body), body, s0, s1, lap_paths[0], lap_paths[1]);
-  }
+  // Both built in place (initialised, not assigned: no cleared copies to overwrite).
+  const RestraintBodyMotion& lap_body = motion_of(in, lap_l.body);
+  const auto lap_end = [&](int k) {
+    const BeltSectionModel& sm = m.sections[k];
+    return section_ends(sm, s.sections[k], lap_body, in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor]);
+  };
+  const std::array<SectionEnds, 2> lap_ends =
+      paired ? std::array<SectionEnds, 2>{lap_end(0), lap_end(1)} : std::array<SectionEnds, 2>{};
+  std::array<BeltPath, 2> lap_paths =
+      paired ? wrap_belt_pair(surface_of(m, lap_l.body), lap_body,
+                              BeltStrandEnds{&lap_ends[0].g, edges != nullptr ? &(*edges)[0] : &b,
+                                             &lap_ends[0].contact, lap_ends[0].equal_tensions},
+                              BeltStrandEnds{&lap_ends[1].g, edges != nullptr ? &(*edges)[1] : &b,
+                                             &lap_ends[1].contact, lap_ends[1].equal_tensions})
+             : std::array<BeltPath, 2>{};
   Vec3 r = Vec3::Zero();
   Mat3 j = Mat3::Zero();
   double total = 0.0;

@@ -167,9 +167,8 @@ TEST(BeltWrapSpeed, PairedWrapIsTheScalarWrapStrandByStrand) {
     b.body = a.body;
     if (k % 5 == 0) b.q = a.q;  // the lap halves' common buckle
     const std::array<bool, 2> geometry = {k % 3 != 0, k % 7 != 0};
-    std::array<BeltPath, 2> pair;
-    wrap_belt_pair(a.e, a.body, BeltStrandEnds{&a.p, &a.q, &a.c, geometry[0]}, BeltStrandEnds{&b.p, &b.q, &b.c, geometry[1]},
-                   pair[0], pair[1]);
+    const std::array<BeltPath, 2> pair = wrap_belt_pair(a.e, a.body, BeltStrandEnds{&a.p, &a.q, &a.c, geometry[0]},
+                                                        BeltStrandEnds{&b.p, &b.q, &b.c, geometry[1]});
     const BeltPath pa = wrap_belt(a.e, a.body, a.p, a.q, a.c, geometry[0]);
     const BeltPath pb = wrap_belt(b.e, b.body, b.p, b.q, b.c, geometry[1]);
     expect_same_path(pair[0], pa, "strand 0 of " + std::to_string(k));
