@@ -141,12 +141,21 @@ class SectionSolver {
     };
     at(s_.split, t);
     // Capstan: the belt holds on the body while T_high <= e^(mu theta) T_low (Euler-Eytelwein).
-    const double e = std::exp(m_.webbing.friction * path_.wrap_angle);
     // A belt at the capstan limit to within 1e-12 of its tension (a slipping section evaluated
     // again at the input it was committed at) is taken as held: that excess (<= 1e-8 N at 10 kN)
     // over the webbing's stiffness (~1e5 N/m, data.md §5.1) is a split under 1e-12 m, the
     // bracketed search's own tolerance, so the search would return the split it starts from.
     const double held = 1e-12 * std::max(t.t1, t.t2);
+    // Held for certain, without the exp: lb <= exp(x) for x >= 0 (Taylor terms 1 + x + x^2/2, all
+    // positive, less a 1e-15 margin that covers their rounding (~3 ulp) and libm's (< 1 ulp)); the
+    // tensions are >= 0, so T1 - lb T2 is, rounding included, >= T1 - e T2 (each step rounds
+    // monotonically), and both tests below would fail. The result is the same bits as with e.
+    const double x = m_.webbing.friction * path_.wrap_angle;
+    if (x >= 0.0 && t.t1 >= 0.0 && t.t2 >= 0.0) {
+      const double lb = (1.0 + x * (1.0 + 0.5 * x)) * (1.0 - 1e-15);
+      if (t.t1 - lb * t.t2 <= held && t.t2 - lb * t.t1 <= held) return t;
+    }
+    const double e = std::exp(x);
     if (t.t1 - e * t.t2 > held) {
       // Webbing slides from the buckle side to the anchor side: more split, until T1 = e T2.
       auto h = [&](double sp) { SideTensions r; at(sp, r); return r.t1 - e * r.t2; };
@@ -471,7 +480,10 @@ Vec3 plate_pull(const RestraintModel& m, const RestraintState& s, const Restrain
                 std::array<BeltSectionForces, kBeltSectionCount>& sections, std::array<Vec3, 2>& edges,
                 double* normal, Vec3* tangential) {
   latch_plate_edges(m, in, x, edges);
-  const Vec3 pull = sum_section_pulls(m, s, in, x, sections, nullptr, nullptr, &edges);
+  // A point plate's edges are x itself (latch_plate_edges' first return): the lap halves then end
+  // at x like the shoulder strap(s), with x's velocity, found once.
+  const bool point_plate = !(0.5 * m.latch_plate_width > 0.0);
+  const Vec3 pull = sum_section_pulls(m, s, in, x, sections, nullptr, nullptr, point_plate ? nullptr : &edges);
   const Vec3 n = ellipsoid_normal(m.pelvis_surface, in.pelvis, x);
   const double fn = pull.dot(n);
   *normal = -fn;
@@ -680,7 +692,7 @@ void reset_restraint_slide_origin(RestraintState& s) {
 void compute_restraint_forces(const RestraintModel& m, const RestraintState& s, const RestraintInput& in,
                               RestraintForces& out, SlideRates rates) {
   Vec3 b = s.buckle_position;
-  BuckleContact contact;
+  Vec3 contact_force;  // N, world, pelvis on buckle (only the force of a BuckleContact is needed)
   out.buckle_stuck = false;
   out.buckle_normal_load = 0.0;
   out.buckle_tangential_load = 0.0;
@@ -696,15 +708,14 @@ void compute_restraint_forces(const RestraintModel& m, const RestraintState& s, 
     out.buckle_stuck = true;
     out.buckle_converged = true;
     out.buckle_iterations = 1;
-    contact.force = -pull;
-  }
-  if (!out.buckle_stuck) {
-    contact = solve_free_buckle(m, s, in, b, out.sections, &out.buckle_iterations, &out.buckle_converged);
+    contact_force = -pull;
+  } else {
+    contact_force = solve_free_buckle(m, s, in, b, out.sections, &out.buckle_iterations, &out.buckle_converged).force;
     out.plate_edges = {b, b};
-    out.buckle_normal_load = contact.force.norm();
+    out.buckle_normal_load = contact_force.norm();
   }
   out.buckle_position = b;
-  out.buckle_contact_force = contact.force;
+  out.buckle_contact_force = contact_force;
 
   // Loads on the torso segments: belt resultants at their application points, and the buckle
   // pressing on the pelvis (reaction of the contact force).
@@ -736,9 +747,9 @@ void compute_restraint_forces(const RestraintModel& m, const RestraintState& s, 
                                                 height_above_asis(in.pelvis, m.asis_point, f.application_point));
     }
   }
-  out.pelvis.force -= contact.force;
-  out.pelvis.moment += (b - in.pelvis.position).cross(-contact.force);
-  out.pelvis_belt_load -= contact.force;
+  out.pelvis.force -= contact_force;
+  out.pelvis.moment += (b - in.pelvis.position).cross(-contact_force);
+  out.pelvis_belt_load -= contact_force;
   out.submarining = out.lap_belt_loaded && out.lap_belt_height_above_asis > 0.0;
   if (rates == SlideRates::compute)
     compute_slide_rates(m, s, in, out);
