@@ -118,7 +118,8 @@ class SectionSolver {
       : m_(m), s_(s), path_(path), rate1_(rate1), rate2_(rate2), rate_(rate) {}
 
   // Tensions with `payout` (m) of extra webbing on the anchor side.
-  SideTensions tensions(double payout) const {
+  // Inlined (one call a section on the usual path).
+  [[gnu::always_inline]] SideTensions tensions(double payout) const {
     SideTensions t;
     const double l0 = m_.webbing.free_length;
     const double l = path_.length;
@@ -206,7 +207,8 @@ SectionEnds section_ends(const BeltSectionModel& m, const BeltSectionState& s, c
 
 // compute_section_forces from the section's wrap `path` (wrap_belt(surface, body, ends.g, q,
 // ends.contact, ends.equal_tensions)); `path` is extended by the guided piece.
-void section_forces_on_path(const BeltSectionModel& m, const BeltSectionState& s, const BeltEllipsoid& surface,
+// Inlined into its two callers (its call cost ~25 instructions a section in arguments and spills).
+[[gnu::always_inline]] inline void section_forces_on_path(const BeltSectionModel& m, const BeltSectionState& s, const BeltEllipsoid& surface,
                             const RestraintBodyMotion& body, const Vec3& vp, const Vec3& vq,
                             const SectionEnds& ends, BeltPath& path, BeltSectionForces& out, double* stiffness,
                             double* straight_q) {
@@ -409,7 +411,10 @@ namespace {
 // Sum of the sections' pulls on a buckle at b (N, world), with their linearisation; fills the
 // per-section outputs. With `edges` (a resting latch plate with a width), the lap halves end at
 // the plate's edges instead of at b; the shoulder strap(s) at b.
-Vec3 sum_section_pulls(const RestraintModel& m, const RestraintState& s, const RestraintInput& in, const Vec3& b,
+// flatten: every call inside it whose body this translation unit sees (the wraps, in the unity
+// build) is inlined, so the live vectors are not spilled around each call (bit-identical: no
+// FMA contraction, -ffp-contract=off, so the same operations round the same way).
+[[gnu::flatten]] Vec3 sum_section_pulls(const RestraintModel& m, const RestraintState& s, const RestraintInput& in, const Vec3& b,
                        std::array<BeltSectionForces, kBeltSectionCount>& sections, Mat3* jacobian, double* sum_t,
                        const std::array<Vec3, 2>* edges = nullptr) {
   const Vec3 vb = body_point_velocity(in.pelvis, b);
