@@ -367,5 +367,33 @@ TEST(BeltWrapSpeed, ArcRuleErrorGrowsWithTheCutEllipsesAspectRatio) {
   }
 }
 
+// belt_arc_geometry and belt_application_geometry (the application point and its normal in one
+// call, as section forces take them) against the separate calls they stand for, bit for bit:
+// belt_arc_point and belt_arc_normal at the parameter, and at belt_application_direction's.
+TEST(BeltWrapSpeed, ApplicationGeometryIsThePointAndNormalOfTheSeparateCalls) {
+  std::mt19937_64 g(41);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int n = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const RandomStrand s = random_strand(g, k % 2 == 0 ? 0.7 : 0.3);
+    const BeltPath path = wrap_belt(s.e, s.body, s.p, s.q, s.c, k % 3 != 0);
+    if (!path.wrapped) continue;
+    ++n;
+    const Vec3 force(u(g), u(g), u(g));
+    const BeltArcParameter at = belt_application_direction(path, force);
+    const BeltArcGeometry a = belt_application_geometry(s.e, s.body, path, force);
+    const BeltArcParameter eq{path.psi_application, path.cos_application, path.sin_application};
+    const BeltArcGeometry b = belt_arc_geometry(s.e, s.body, path, eq);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(atan2_bits(a.point[i]), atan2_bits(belt_arc_point(path, at)[i])) << k;
+      EXPECT_EQ(atan2_bits(a.normal[i]), atan2_bits(belt_arc_normal(s.e, s.body, path, at)[i])) << k;
+      EXPECT_EQ(atan2_bits(b.point[i]), atan2_bits(belt_arc_point(path, eq)[i])) << k;
+      EXPECT_EQ(atan2_bits(b.normal[i]), atan2_bits(belt_arc_normal(s.e, s.body, path, eq)[i])) << k;
+    }
+    if (::testing::Test::HasFailure()) break;
+  }
+  EXPECT_GT(n, 1000);
+}
+
 }  // namespace belt_wrap_speed_test
 }  // namespace seatsim
