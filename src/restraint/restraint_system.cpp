@@ -118,7 +118,8 @@ class SectionSolver {
       : m_(m), s_(s), path_(path), rate1_(rate1), rate2_(rate2), rate_(rate) {}
 
   // Tensions with `payout` (m) of extra webbing on the anchor side.
-  SideTensions tensions(double payout) const {
+  // Inlined (one call a section on the usual path).
+  [[gnu::always_inline]] SideTensions tensions(double payout) const {
     SideTensions t;
     const double l0 = m_.webbing.free_length;
     const double l = path_.length;
@@ -141,12 +142,21 @@ class SectionSolver {
     };
     at(s_.split, t);
     // Capstan: the belt holds on the body while T_high <= e^(mu theta) T_low (Euler-Eytelwein).
-    const double e = std::exp(m_.webbing.friction * path_.wrap_angle);
     // A belt at the capstan limit to within 1e-12 of its tension (a slipping section evaluated
     // again at the input it was committed at) is taken as held: that excess (<= 1e-8 N at 10 kN)
     // over the webbing's stiffness (~1e5 N/m, data.md §5.1) is a split under 1e-12 m, the
     // bracketed search's own tolerance, so the search would return the split it starts from.
     const double held = 1e-12 * std::max(t.t1, t.t2);
+    // Held for certain, without the exp: lb <= exp(x) for x >= 0 (Taylor terms 1 + x + x^2/2, all
+    // positive, less a 1e-15 margin that covers their rounding (~3 ulp) and libm's (< 1 ulp)); the
+    // tensions are >= 0, so T1 - lb T2 is, rounding included, >= T1 - e T2 (each step rounds
+    // monotonically), and both tests below would fail. The result is the same bits as with e.
+    const double x = m_.webbing.friction * path_.wrap_angle;
+    if (x >= 0.0 && t.t1 >= 0.0 && t.t2 >= 0.0) {
+      const double lb = (1.0 + x * (1.0 + 0.5 * x)) * (1.0 - 1e-15);
+      if (t.t1 - lb * t.t2 <= held && t.t2 - lb * t.t1 <= held) return t;
+    }
+    const double e = std::exp(x);
     if (t.t1 - e * t.t2 > held) {
       // Webbing slides from the buckle side to the anchor side: more split, until T1 = e T2.
       auto h = [&](double sp) { SideTensions r; at(sp, r); return r.t1 - e * r.t2; };
@@ -197,7 +207,8 @@ SectionEnds section_ends(const BeltSectionModel& m, const BeltSectionState& s, c
 
 // compute_section_forces from the section's wrap `path` (wrap_belt(surface, body, ends.g, q,
 // ends.contact, ends.equal_tensions)); `path` is extended by the guided piece.
-void section_forces_on_path(const BeltSectionModel& m, const BeltSectionState& s, const BeltEllipsoid& surface,
+// Inlined into its two callers (its call cost ~25 instructions a section in arguments and spills).
+[[gnu::always_inline]] inline void section_forces_on_path(const BeltSectionModel& m, const BeltSectionState& s, const BeltEllipsoid& surface,
                             const RestraintBodyMotion& body, const Vec3& vp, const Vec3& vq,
                             const SectionEnds& ends, BeltPath& path, BeltSectionForces& out, double* stiffness,
                             double* straight_q) {
@@ -281,11 +292,14 @@ void section_forces_on_path(const BeltSectionModel& m, const BeltSectionState& s
       out.application_point = path.application_point;
       out.contact_normal = path.normal;
     } else {
-      const BeltArcParameter at =
-          t.t1 == t.t2 ? BeltArcParameter{path.psi_application, path.cos_application, path.sin_application}
-                       : belt_application_direction(path, out.body_force);
-      out.application_point = belt_arc_point(path, at);
-      out.contact_normal = belt_arc_normal(surface, body, path, at);
+      // The point and its normal in one call.
+      const BeltArcGeometry at =
+          t.t1 == t.t2 ? belt_arc_geometry(surface, body, path,
+                                           BeltArcParameter{path.psi_application, path.cos_application,
+                                                            path.sin_application})
+                       : belt_application_geometry(surface, body, path, out.body_force);
+      out.application_point = at.point;
+      out.contact_normal = at.normal;
     }
     // Across the belt on the surface: the plane normal's tangential part (turning the plane
     // about PQ moves the belt this way).
@@ -397,7 +411,10 @@ namespace {
 // Sum of the sections' pulls on a buckle at b (N, world), with their linearisation; fills the
 // per-section outputs. With `edges` (a resting latch plate with a width), the lap halves end at
 // the plate's edges instead of at b; the shoulder strap(s) at b.
-Vec3 sum_section_pulls(const RestraintModel& m, const RestraintState& s, const RestraintInput& in, const Vec3& b,
+// flatten: every call inside it whose body this translation unit sees (the wraps, in the unity
+// build) is inlined, so the live vectors are not spilled around each call (bit-identical: no
+// FMA contraction, -ffp-contract=off, so the same operations round the same way).
+[[gnu::flatten]] Vec3 sum_section_pulls(const RestraintModel& m, const RestraintState& s, const RestraintInput& in, const Vec3& b,
                        std::array<BeltSectionForces, kBeltSectionCount>& sections, Mat3* jacobian, double* sum_t,
                        const std::array<Vec3, 2>* edges = nullptr) {
   const Vec3 vb = body_point_velocity(in.pelvis, b);
@@ -407,20 +424,21 @@ Vec3 sum_section_pulls(const RestraintModel& m, const RestraintState& s, const R
   const BeltSectionModel& lap_r = m.sections[kLapRightSection];
   const bool paired = section_active(m.configuration, kLapLeftSection) &&
                       section_active(m.configuration, kLapRightSection) && lap_l.body == lap_r.body;
-  std::array<SectionEnds, 2> lap_ends;
-  std::array<BeltPath, 2> lap_paths;
-  if (paired) {
-    const RestraintBodyMotion& body = motion_of(in, lap_l.body);
-    for (int k = 0; k < 2; ++k) {
-      const BeltSectionModel& sm = m.sections[k];
-      lap_ends[k] = section_ends(sm, s.sections[k], body, in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor]);
-    }
-    const BeltStrandEnds s0{&lap_ends[0].g, edges != nullptr ? &(*edges)[0] : &b, &lap_ends[0].contact,
-                            lap_ends[0].equal_tensions};
-    const BeltStrandEnds s1{&lap_ends[1].g, edges != nullptr ? &(*edges)[1] : &b, &lap_ends[1].contact,
-                            lap_ends[1].equal_tensions};
-    wrap_belt_pair(surface_of(m, lap_l.body), body, s0, s1, lap_paths[0], lap_paths[1]);
-  }
+  // Both built in place (initialised, not assigned: no cleared copies to overwrite).
+  const RestraintBodyMotion& lap_body = motion_of(in, lap_l.body);
+  const auto lap_end = [&](int k) {
+    const BeltSectionModel& sm = m.sections[k];
+    return section_ends(sm, s.sections[k], lap_body, in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor]);
+  };
+  const std::array<SectionEnds, 2> lap_ends =
+      paired ? std::array<SectionEnds, 2>{lap_end(0), lap_end(1)} : std::array<SectionEnds, 2>{};
+  std::array<BeltPath, 2> lap_paths =
+      paired ? wrap_belt_pair(surface_of(m, lap_l.body), lap_body,
+                              BeltStrandEnds{&lap_ends[0].g, edges != nullptr ? &(*edges)[0] : &b,
+                                             &lap_ends[0].contact, lap_ends[0].equal_tensions},
+                              BeltStrandEnds{&lap_ends[1].g, edges != nullptr ? &(*edges)[1] : &b,
+                                             &lap_ends[1].contact, lap_ends[1].equal_tensions})
+             : std::array<BeltPath, 2>{};
   Vec3 r = Vec3::Zero();
   Mat3 j = Mat3::Zero();
   double total = 0.0;
@@ -467,7 +485,10 @@ Vec3 plate_pull(const RestraintModel& m, const RestraintState& s, const Restrain
                 std::array<BeltSectionForces, kBeltSectionCount>& sections, std::array<Vec3, 2>& edges,
                 double* normal, Vec3* tangential) {
   latch_plate_edges(m, in, x, edges);
-  const Vec3 pull = sum_section_pulls(m, s, in, x, sections, nullptr, nullptr, &edges);
+  // A point plate's edges are x itself (latch_plate_edges' first return): the lap halves then end
+  // at x like the shoulder strap(s), with x's velocity, found once.
+  const bool point_plate = !(0.5 * m.latch_plate_width > 0.0);
+  const Vec3 pull = sum_section_pulls(m, s, in, x, sections, nullptr, nullptr, point_plate ? nullptr : &edges);
   const Vec3 n = ellipsoid_normal(m.pelvis_surface, in.pelvis, x);
   const double fn = pull.dot(n);
   *normal = -fn;
@@ -676,7 +697,7 @@ void reset_restraint_slide_origin(RestraintState& s) {
 void compute_restraint_forces(const RestraintModel& m, const RestraintState& s, const RestraintInput& in,
                               RestraintForces& out, SlideRates rates) {
   Vec3 b = s.buckle_position;
-  BuckleContact contact;
+  Vec3 contact_force;  // N, world, pelvis on buckle (only the force of a BuckleContact is needed)
   out.buckle_stuck = false;
   out.buckle_normal_load = 0.0;
   out.buckle_tangential_load = 0.0;
@@ -692,15 +713,14 @@ void compute_restraint_forces(const RestraintModel& m, const RestraintState& s, 
     out.buckle_stuck = true;
     out.buckle_converged = true;
     out.buckle_iterations = 1;
-    contact.force = -pull;
-  }
-  if (!out.buckle_stuck) {
-    contact = solve_free_buckle(m, s, in, b, out.sections, &out.buckle_iterations, &out.buckle_converged);
+    contact_force = -pull;
+  } else {
+    contact_force = solve_free_buckle(m, s, in, b, out.sections, &out.buckle_iterations, &out.buckle_converged).force;
     out.plate_edges = {b, b};
-    out.buckle_normal_load = contact.force.norm();
+    out.buckle_normal_load = contact_force.norm();
   }
   out.buckle_position = b;
-  out.buckle_contact_force = contact.force;
+  out.buckle_contact_force = contact_force;
 
   // Loads on the torso segments: belt resultants at their application points, and the buckle
   // pressing on the pelvis (reaction of the contact force).
@@ -732,9 +752,9 @@ void compute_restraint_forces(const RestraintModel& m, const RestraintState& s, 
                                                 height_above_asis(in.pelvis, m.asis_point, f.application_point));
     }
   }
-  out.pelvis.force -= contact.force;
-  out.pelvis.moment += (b - in.pelvis.position).cross(-contact.force);
-  out.pelvis_belt_load -= contact.force;
+  out.pelvis.force -= contact_force;
+  out.pelvis.moment += (b - in.pelvis.position).cross(-contact_force);
+  out.pelvis_belt_load -= contact_force;
   out.submarining = out.lap_belt_loaded && out.lap_belt_height_above_asis > 0.0;
   if (rates == SlideRates::compute)
     compute_slide_rates(m, s, in, out);
