@@ -25,7 +25,14 @@ std::atomic<long> g_allocations{0};
 
 // glibc's documented way of replacing malloc ("Replacing malloc", glibc manual 3.2.5), as
 // tests/integrate/counting_allocator.cpp does: operator new and Eigen both come here.
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+// Not under AddressSanitizer, whose allocator takes malloc whatever the program defines: GCC
+// says so by __SANITIZE_ADDRESS__, clang 14 only by __has_feature(address_sanitizer).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RECORDER_ALLOCATION_UNDER_ASAN 1
+#endif
+#endif
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(RECORDER_ALLOCATION_UNDER_ASAN)
 #define RECORDER_ALLOCATION_COUNTED 1
 extern "C" {
 void* __libc_malloc(std::size_t);
