@@ -147,13 +147,12 @@ class SectionSolver {
     // over the webbing's stiffness (~1e5 N/m, data.md §5.1) is a split under 1e-12 m, the
     // bracketed search's own tolerance, so the search would return the split it starts from.
     const double held = 1e-12 * std::max(t.t1, t.t2);
-    // Held for certain, without the exp: lb <= exp(x) for x >= 0 (Taylor terms 1 + x + x^2/2, all
-    // positive, less a 1e-15 margin that covers their rounding (~3 ulp) and libm's (< 1 ulp)); the
+    // Held for certain, without the exp: lb <= exp(x) for x >= 0 (capstan_ratio_lower_bound); the
     // tensions are >= 0, so T1 - lb T2 is, rounding included, >= T1 - e T2 (each step rounds
     // monotonically), and both tests below would fail. The result is the same bits as with e.
     const double x = m_.webbing.friction * path_.wrap_angle;
     if (x >= 0.0 && t.t1 >= 0.0 && t.t2 >= 0.0) {
-      const double lb = (1.0 + x * (1.0 + 0.5 * x)) * (1.0 - 1e-15);
+      const double lb = capstan_ratio_lower_bound(x);
       if (t.t1 - lb * t.t2 <= held && t.t2 - lb * t.t1 <= held) return t;
     }
     const double e = std::exp(x);

@@ -37,6 +37,12 @@ inline constexpr int kShoulderRightSection = 3;  // A4 - B (double harness only)
 // displacement since it came to rest there, pelvis frame, m). The occupant's integrator carries
 // them; compute_restraint_forces() gives their rates from a regularised Coulomb law.
 inline constexpr int kRestraintSlideSize = 3 * kBeltSectionCount + 3;
+
+// A lower bound of the capstan ratio e^x (x = mu theta >= 0) without calling exp: the Taylor
+// terms 1 + x + x^2/2, all positive, less a 1e-15 margin that covers their rounding (~3 ulp) and
+// libm's (< 1 ulp). A belt held against this ratio is held against e^x, so the capstan test may
+// skip exp (restraint_system.cpp). Tested against std::exp in tests/restraint/capstan_bound_test.cpp.
+inline double capstan_ratio_lower_bound(double x) { return (1.0 + x * (1.0 + 0.5 * x)) * (1.0 - 1e-15); }
 inline constexpr int kBuckleSlideOffset = 3 * kBeltSectionCount;
 using RestraintSlide = Eigen::Matrix<double, kRestraintSlideSize, 1>;
 
