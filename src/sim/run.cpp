@@ -153,36 +153,6 @@ json model_json(const Model& m) {
   return j;
 }
 
-IntegratorSettings integrator_settings(const Model& m) {
-  IntegratorSettings s;
-  s.method = m.sim.integrator == "dormand_prince" ? IntegrationMethod::dormand_prince : IntegrationMethod::adams_moulton;
-  s.h_initial = m.sim.h_initial;
-  s.h_min = m.sim.h_min;
-  s.h_max = m.sim.h_max;
-  s.rtol = m.sim.rtol;
-  s.atol = m.sim.atol;
-  // The absorber's stroke and the belts' slides enter the error test only where they are states
-  // of this problem; otherwise they stay zero and would dilute the RMS norm (error_norm.hpp).
-  s.counted_components.assign(kStateSize, true);
-  for (int i = 0; i < kSeatStateSize; ++i)
-    s.counted_components[static_cast<std::size_t>(kSeatStateOffset + i)] = m.seat_structure.absorber.present;
-  for (int i = 0; i < kRestraintSlideSize; ++i)
-    s.counted_components[static_cast<std::size_t>(kRestraintStateOffset + i)] =
-        m.has_restraint && m.restraint.integrated_sliding;
-  // Slide states (integrated sliding): absolute tolerance 100 x atol (1 um at the default 1e-8 m).
-  // They are displacements of a few mm to cm, so atol + rtol |y| made them the tightest states
-  // of the run: on cami-sled the latch plate's and lap belts' slides were the largest term of
-  // the error norm in ~85 % of the rejected steps. 1 um of belt position is far below the mm a
-  // belt load depends on; cami-sled's peaks move <= 1 % with it (tau = 0.1 ms), the steps drop 3x
-  // (docs/validation.md, Numerical convergence).
-  if (m.has_restraint && m.restraint.integrated_sliding) {
-    constexpr double kSlideAtolFactor = 100.0;
-    s.atol_components.assign(kStateSize, s.atol);
-    for (int i = 0; i < kRestraintSlideSize; ++i)
-      s.atol_components[static_cast<std::size_t>(kRestraintStateOffset + i)] = kSlideAtolFactor * s.atol;
-  }
-  return s;
-}
 
 // Fills the evaluated state of d at time t from a state vector: forces, accelerations, reactions.
 void evaluate_outputs(const Model& m, SimData& d, double t, const SimState& y) {
@@ -307,6 +277,37 @@ json peak_json(const ChannelSet& rec, Channel x, Channel y, Channel z, int cfc, 
 }
 
 }  // namespace
+
+IntegratorSettings integrator_settings(const Model& m) {
+  IntegratorSettings s;
+  s.method = m.sim.integrator == "dormand_prince" ? IntegrationMethod::dormand_prince : IntegrationMethod::adams_moulton;
+  s.h_initial = m.sim.h_initial;
+  s.h_min = m.sim.h_min;
+  s.h_max = m.sim.h_max;
+  s.rtol = m.sim.rtol;
+  s.atol = m.sim.atol;
+  // The absorber's stroke and the belts' slides enter the error test only where they are states
+  // of this problem; otherwise they stay zero and would dilute the RMS norm (error_norm.hpp).
+  s.counted_components.assign(kStateSize, true);
+  for (int i = 0; i < kSeatStateSize; ++i)
+    s.counted_components[static_cast<std::size_t>(kSeatStateOffset + i)] = m.seat_structure.absorber.present;
+  for (int i = 0; i < kRestraintSlideSize; ++i)
+    s.counted_components[static_cast<std::size_t>(kRestraintStateOffset + i)] =
+        m.has_restraint && m.restraint.integrated_sliding;
+  // Slide states (integrated sliding): absolute tolerance 100 x atol (1 um at the default 1e-8 m).
+  // They are displacements of a few mm to cm, so atol + rtol |y| made them the tightest states
+  // of the run: on cami-sled the latch plate's and lap belts' slides were the largest term of
+  // the error norm in ~85 % of the rejected steps. 1 um of belt position is far below the mm a
+  // belt load depends on; cami-sled's peaks move <= 1 % with it (tau = 0.1 ms), the steps drop 3x
+  // (docs/validation.md, Numerical convergence).
+  if (m.has_restraint && m.restraint.integrated_sliding) {
+    constexpr double kSlideAtolFactor = 100.0;
+    s.atol_components.assign(kStateSize, s.atol);
+    for (int i = 0; i < kRestraintSlideSize; ++i)
+      s.atol_components[static_cast<std::size_t>(kRestraintStateOffset + i)] = kSlideAtolFactor * s.atol;
+  }
+  return s;
+}
 
 RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();

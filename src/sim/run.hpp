@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/channels.hpp"
+#include "integrate/integrator_settings.hpp"
 #include "sim/model.hpp"
 
 namespace seatsim {
@@ -38,6 +39,11 @@ struct RunOutput {
 };
 
 RunOutput run_simulation(const Model& model, const RunOptions& options = {});
+
+// The integrator settings of a run of m: the case's method, steps and tolerances, with the
+// absorber's and the belts' slide states counted (and their absolute tolerance) only where they
+// are states of this problem. run_simulation uses them for the settle and the crash.
+IntegratorSettings integrator_settings(const Model& m);
 
 // The seated initial position alone, as `seatsim show` prints it: the same procedure as a run
 // (settle under gravity, fit the belts), stopped one output interval after t = 0. Returns the

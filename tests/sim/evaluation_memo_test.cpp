@@ -21,6 +21,7 @@
 #include "io/channels.hpp"
 #include "sim/compile_case.hpp"
 #include "sim/record.hpp"
+#include "sim/run.hpp"
 #include "sim/step.hpp"
 
 namespace seatsim {
@@ -54,12 +55,8 @@ struct Rig {
       fit_belts(m, d);
     }
     d.crash_active = true;
-    s.method = IntegrationMethod::dormand_prince;
-    s.h_initial = m.sim.h_initial;
-    s.h_min = m.sim.h_min;
-    s.h_max = m.sim.h_max;
-    s.rtol = m.sim.rtol;
-    s.atol = m.sim.atol;
+    s = integrator_settings(m);  // the run's own tolerances and counted states
+    s.method = IntegrationMethod::dormand_prince;  // the method whose last stage is reused
   }
   // A SimData sized as run_simulation sizes its own.
   void build(SimData& x) const {

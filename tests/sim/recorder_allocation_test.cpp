@@ -17,6 +17,7 @@
 #include "io/channels.hpp"
 #include "sim/compile_case.hpp"
 #include "sim/record.hpp"
+#include "sim/run.hpp"
 #include "sim/step.hpp"
 
 namespace recorder_allocation_test {
@@ -116,13 +117,8 @@ TEST(RecorderAllocation, CrashStepLoopWithSamplesInTheirOwnSimDataAllocatesNothi
   evaluate_step(m, d, 0.0, y0, scratch, EvaluationUse::forces_only);
   fit_belts(m, d);
   d.crash_active = true;
-  IntegratorSettings s;
+  IntegratorSettings s = integrator_settings(m);  // the run's own tolerances and counted states
   s.method = IntegrationMethod::dormand_prince;
-  s.h_initial = m.sim.h_initial;
-  s.h_min = m.sim.h_min;
-  s.h_max = m.sim.h_max;
-  s.rtol = m.sim.rtol;
-  s.atol = m.sim.atol;
   constexpr double kEnd = 0.08;  // through the belts' loading and the peak of the pulse
   Sampler rec{m, d, out, {}, {}};
   rec.table.names = channel_names(m);
