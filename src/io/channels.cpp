@@ -1,7 +1,8 @@
 #include "io/channels.hpp"
 
-#include <fmt/compile.h>
-#include <fmt/format.h>
+#include <algorithm>
+
+#include "io/shortest_double.hpp"
 
 namespace seatsim {
 
@@ -12,27 +13,28 @@ int ChannelTable::column(const std::string& name) const {
 }
 
 std::string to_csv(const ChannelTable& t) {
-  std::string out;
+  std::size_t header = 0;
+  for (const std::string& name : t.names) header += name.size() + 1;
+  // One allocation for the whole text: at most 24 characters and a separator per number, and the
+  // scratch space the last number's writer may touch; cut to the written length at the end.
+  std::string out(header + t.values.size() * 25 + kShortestDoubleSpace, '\0');
+  char* p = out.data();
   for (std::size_t i = 0; i < t.names.size(); ++i) {
-    if (i) out += ',';
-    out += t.names[i];
+    if (i) *p++ = ',';
+    p = std::copy(t.names[i].begin(), t.names[i].end(), p);
   }
-  out += '\n';
-  // About 18 characters per number; one reservation for the whole table.
-  out.reserve(out.size() + t.values.size() * 20 + t.rows());
+  *p++ = '\n';
   const std::size_t n = t.names.size();
+  const double* v = t.values.data();
   for (std::size_t r = 0; r < t.rows(); ++r) {
+    // Each number in shortest round-trip form, the text of fmt::format("{}", x) (io/shortest_double.hpp).
     for (std::size_t c = 0; c < n; ++c) {
-      // fmt's default for double is the shortest representation that round-trips. The format
-      // string compiled (FMT_COMPILE) and each number written into a small buffer: the same
-      // text as fmt::format("{}", x), about 5x faster than formatting "{}{}" into the buffer.
-      if (c) out += ',';
-      char buf[64];  // the longest shortest-form double, "-2.2250738585072014e-308", is 24
-      char* end = fmt::format_to(buf, FMT_COMPILE("{}"), t.values[r * n + c]);
-      out.append(buf, end);
+      p = write_shortest_double(*v++, p);
+      *p++ = ',';
     }
-    out += '\n';
+    p[-1] = '\n';
   }
+  out.resize(static_cast<std::size_t>(p - out.data()));
   return out;
 }
 

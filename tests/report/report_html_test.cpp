@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -61,6 +62,13 @@ TEST(ReportHtml, Base64MatchesRfc4648TestVectors) {
   EXPECT_EQ(encode_base64("foobar"), "Zm9vYmFy");
   const std::string all = [] { std::string s; for (int i = 0; i < 256; ++i) s += static_cast<char>(i); return s; }();
   EXPECT_EQ(decode_base64(encode_base64(all)), all);
+  // Every 12-bit half of a group (the encoder's pair table) in 300 kB of random bytes, and the
+  // padded tails after a long body.
+  std::mt19937 rng(4648);
+  std::string random(300'000, '\0');
+  for (char& c : random) c = static_cast<char>(rng() & 0xff);
+  for (std::size_t cut : {random.size(), random.size() - 1, random.size() - 2})
+    EXPECT_EQ(decode_base64(encode_base64(random.substr(0, cut))), random.substr(0, cut));
 }
 
 TEST(ReportHtml, ChannelPackRoundTripsFloat32LittleEndian) {

@@ -1,0 +1,127 @@
+// write_shortest_double (io/shortest_double.hpp) against two independent answers: the text of
+// fmt::format("{}", x) (fmt 9's shortest round-trip formatting, which it replaces in
+// channels.csv), and reading the text back with std::from_chars (libstdc++'s correctly rounded
+// parser, no fmt code), which must give the identical double (bit pattern, so -0 and every NaN
+// sign too). Over millions of doubles: random bit patterns (every exponent, subnormals
+// included), random values of the magnitudes a run writes, every power of ten with its
+// neighbours, integers, and the places where fmt switches notation (1e-5/1e-4, 1e16).
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "io/shortest_double.hpp"
+
+namespace seatsim {
+namespace shortest_double_test {
+
+std::string text_of(double x) {
+  char buf[kShortestDoubleSpace];
+  char* end = write_shortest_double(x, buf);
+  return std::string(buf, end);
+}
+
+// Reads back with from_chars; NaN compared by sign only (from_chars gives the default NaN).
+::testing::AssertionResult round_trips(double x) {
+  const std::string s = text_of(x);
+  const std::string f = fmt::format("{}", x);
+  if (s != f) return ::testing::AssertionFailure() << "bits " << std::bit_cast<std::uint64_t>(x) << ": '" << s << "' vs fmt '" << f << "'";
+  std::string_view v = s;
+  const bool negative = !v.empty() && v.front() == '-';
+  double back = 0.0;
+  const auto r = std::from_chars(v.data(), v.data() + v.size(), back);
+  if (r.ec != std::errc() || r.ptr != v.data() + v.size())
+    return ::testing::AssertionFailure() << "'" << s << "' does not parse";
+  if (std::isnan(x)) {
+    if (!std::isnan(back) || std::signbit(back) != negative || std::signbit(x) != negative)
+      return ::testing::AssertionFailure() << "'" << s << "' is not the NaN";
+    return ::testing::AssertionSuccess();
+  }
+  if (std::bit_cast<std::uint64_t>(back) != std::bit_cast<std::uint64_t>(x))
+    return ::testing::AssertionFailure() << "'" << s << "' reads back as " << fmt::format("{}", back);
+  if (s.size() > 24) return ::testing::AssertionFailure() << "'" << s << "' longer than 24 characters";
+  return ::testing::AssertionSuccess();
+}
+
+}  // namespace shortest_double_test
+
+using shortest_double_test::round_trips;
+
+TEST(ShortestDouble, SpecialValues) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double x : {0.0, -0.0, nan, -nan, inf, -inf, std::numeric_limits<double>::min(), std::numeric_limits<double>::denorm_min(),
+                   -std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest(),
+                   std::nextafter(std::numeric_limits<double>::min(), 0.0), 2.2250738585072014e-308, 1.0, -1.0, 0.1, 0.1 + 0.2,
+                   1e-5, 1e-4, 0.0001234, 0.00001234, 1e15, 1e16, 9999999999999998.0, 1e22, 1e23, 123456789012345680.0,
+                   5e-324, 1e-300, 1e300, 1e100, 1e-100})
+    EXPECT_TRUE(round_trips(x));
+  EXPECT_EQ(shortest_double_test::text_of(-0.0), "-0");
+  EXPECT_EQ(shortest_double_test::text_of(0.0), "0");
+  EXPECT_EQ(shortest_double_test::text_of(1e-5), "1e-05");
+  EXPECT_EQ(shortest_double_test::text_of(1e16), "1e+16");
+  EXPECT_EQ(shortest_double_test::text_of(1e15), "1000000000000000");
+  EXPECT_EQ(shortest_double_test::text_of(0.0001), "0.0001");
+  EXPECT_EQ(shortest_double_test::text_of(-21.000000000000004), "-21.000000000000004");
+  EXPECT_EQ(shortest_double_test::text_of(5e-324), "5e-324");
+}
+
+TEST(ShortestDouble, PowersOfTenAndNeighbours) {
+  for (int e = -324; e <= 308; ++e) {
+    const double p = std::pow(10.0, e);
+    for (double x : {p, std::nextafter(p, 0.0), std::nextafter(p, INFINITY), 2 * p, 5 * p, 9.999999999999999 * p, 1.2345678901234567 * p}) {
+      if (!std::isfinite(x)) continue;
+      ASSERT_TRUE(round_trips(x)) << "e " << e;
+      ASSERT_TRUE(round_trips(-x)) << "e " << e;
+    }
+  }
+}
+
+TEST(ShortestDouble, IntegersAndPowersOfTwo) {
+  for (std::int64_t i = -100000; i <= 100000; ++i) ASSERT_TRUE(round_trips(static_cast<double>(i)));
+  for (int e = -1074; e <= 1023; ++e) ASSERT_TRUE(round_trips(std::ldexp(1.0, e)));
+  for (int k = 0; k < 63; ++k) ASSERT_TRUE(round_trips(static_cast<double>(std::uint64_t{1} << k) - 1.0));
+}
+
+TEST(ShortestDouble, RandomBitPatterns) {
+  std::mt19937_64 rng(20261214);
+  for (int i = 0; i < 1'000'000; ++i) ASSERT_TRUE(round_trips(std::bit_cast<double>(rng())));
+  // Subnormals: exponent field zero, random significand.
+  for (int i = 0; i < 200'000; ++i) ASSERT_TRUE(round_trips(std::bit_cast<double>(rng() & 0x800fffffffffffffull)));
+}
+
+TEST(ShortestDouble, RandomValuesOfARunsMagnitudes) {
+  // Channels are mostly O(1e-6 .. 1e5): metres, g, newtons, degrees; short decimals too
+  // (time_s multiples of the output interval).
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
+  std::uniform_int_distribution<int> exponent(-8, 17);
+  for (int i = 0; i < 500'000; ++i) ASSERT_TRUE(round_trips(mantissa(rng) * std::pow(10.0, exponent(rng))));
+  for (int i = 0; i <= 100000; ++i) ASSERT_TRUE(round_trips(i * 0.0005));
+  for (int i = 0; i <= 100000; ++i) ASSERT_TRUE(round_trips(i * 1e-5));
+}
+
+TEST(ShortestDouble, EightDigitBlocksExhaustive) {
+  // Every n < 10^8 against a decimal odometer counting alongside (the fixed-point method's claim).
+  char got[8];
+  char want[8] = {'0', '0', '0', '0', '0', '0', '0', '0'};
+  int bad = 0;
+  for (std::uint32_t n = 0; n < 100'000'000u; ++n) {
+    write_eight_digits(got, n);
+    bad += std::memcmp(got, want, 8) != 0;
+    for (int k = 7; k >= 0 && ++want[k] > '9'; --k) want[k] = '0';
+  }
+  EXPECT_EQ(bad, 0);
+}
+
+}  // namespace seatsim
