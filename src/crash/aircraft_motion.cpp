@@ -85,6 +85,34 @@ AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, 
   tr.acceleration.reserve(n);
   tr.attitude.reserve(n);
   tr.body_rate.reserve(n);
+  if (!rotating) {
+    // The same RK4 with only p and v (the attitude is q_fixed, the rate stays the initial one):
+    // each stored number comes from the same floating-point operations in the same order as in
+    // the general loop below (no FMA: -ffp-contract=off), so the same bits, at a third of the
+    // cost; tests/crash compare the two loops bit for bit. Here k1.p = v, k2.p = v + h k1.v,
+    // k3.p = v + h k2.v, k4.p = v + dt k3.v, and k3.v = k2.v (the same time).
+    Vec3 p = Vec3::Zero(), v = m.initial_attitude * m.initial_velocity;
+    const double h = 0.5 * dt, sixth = dt / 6.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = static_cast<double>(i) * dt;
+      const Vec3 a1 = fixed_rotation * linear_acceleration(t);
+      tr.t.push_back(t);
+      tr.position.push_back(p);
+      tr.velocity.push_back(v);
+      tr.acceleration.push_back(a1);
+      tr.attitude.push_back(q_fixed);
+      tr.body_rate.push_back(m.initial_angular_velocity);
+      if (i + 1 == n) break;
+      const Vec3 p2 = v + h * a1;
+      const Vec3 a2 = fixed_rotation * linear_acceleration(t + 0.5 * dt);
+      const Vec3 p3 = v + h * a2;
+      const Vec3 p4 = v + dt * a2;
+      const Vec3 a4 = fixed_rotation * linear_acceleration(t + dt);
+      p += sixth * (v + 2.0 * p2 + 2.0 * p3 + p4);
+      v += sixth * (a1 + 2.0 * a2 + 2.0 * a2 + a4);
+    }
+    return tr;
+  }
   const Quat q0(m.initial_attitude);
   S s{Vec3::Zero(), m.initial_attitude * m.initial_velocity, Eigen::Vector4d(q0.w(), q0.x(), q0.y(), q0.z()),
       m.initial_angular_velocity};

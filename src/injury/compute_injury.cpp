@@ -79,6 +79,11 @@ void check_filterable(int cfc, double dt_s, std::string_view what) {
 }  // namespace
 
 InjuryResults compute_injury(const ChannelSet& s, const InjuryOptions& opt) {
+  FilteredChannels filtered;
+  return compute_injury(s, opt, filtered);
+}
+
+InjuryResults compute_injury(const ChannelSet& s, const InjuryOptions& opt, FilteredChannels& filtered) {
   if (!(s.dt_s > 0.0)) throw std::invalid_argument("channel set: dt_s must be > 0");
   std::size_t n = 0;
   for (const ChannelInfo& info : channel_table()) {
@@ -223,6 +228,7 @@ InjuryResults compute_injury(const ChannelSet& s, const InjuryOptions& opt) {
     r.lap_belt_left_N = peak(p[C::kLapLeftTension]);
   if (need(r, s, {C::kLapRightTension}, {"lap_belt_right_N"}))
     r.lap_belt_right_N = peak(p[C::kLapRightTension]);
+  filtered = std::move(p.filtered);
   return r;
 }
 

@@ -69,6 +69,14 @@ struct InjuryResults {
 // Throws std::invalid_argument if present channels differ in length or dt_s <= 0.
 InjuryResults compute_injury(const ChannelSet& channels, const InjuryOptions& options);
 
+// The channels compute_injury worked from, by Channel: each J211-filtered at its group's class
+// (InjuryResults::cfc), or as given where that class is 0; empty where the channel is absent.
+using FilteredChannels = std::array<std::vector<double>, kChannelCount>;
+
+// As above, and hands over the filtered channels (so that a caller wanting the same filtered
+// series, such as the run summary's peaks, does not filter them a second time).
+InjuryResults compute_injury(const ChannelSet& channels, const InjuryOptions& options, FilteredChannels& filtered);
+
 // The object stored as summary.json `injury` (keys listed in docs/injury.md).
 nlohmann::json to_json(const InjuryResults& results);
 

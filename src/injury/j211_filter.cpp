@@ -48,6 +48,43 @@ void run_two_pole(const J211Coefficients& c, std::vector<double>& x) {
   }
 }
 
+// The second (backward) pass: run_two_pole over w read from its end, as if w were reversed,
+// with the same operations in the same order (so the same numbers as reversing, filtering and
+// reversing back), and only the outputs that land on w[ext, ext + n) kept, in y. The pass stops
+// once it has passed w[ext]: the outputs beyond are discarded anyway.
+void run_two_pole_backward(const J211Coefficients& c, const std::vector<double>& w, std::size_t ext, std::size_t n,
+                           double* y) {
+  const std::size_t size = w.size();
+  const auto at = [&](std::size_t t) { return w[size - 1 - t]; };  // the reversed sequence
+  if (size < 3) {  // run_two_pole leaves so short a sequence as it is
+    for (std::size_t k = 0; k < n; ++k) y[k] = w[ext + k];
+    return;
+  }
+  const std::size_t m = std::min<std::size_t>(10, size);
+  double mean = 0.0;
+  for (std::size_t i = 0; i < m; ++i) mean += at(i);
+  mean /= static_cast<double>(m);
+  // Reversed index t is w's index size - 1 - t; kept when that is in [ext, ext + n).
+  const auto keep = [&](std::size_t t, double v) {
+    const std::size_t j = size - 1 - t;
+    if (j >= ext && j < ext + n) y[j - ext] = v;
+  };
+  double x2 = at(0), x1 = at(1);
+  double y2 = mean, y1 = mean;
+  keep(0, mean);
+  keep(1, mean);
+  const std::size_t t_end = size - ext;  // reversed index of w[ext], plus one
+  for (std::size_t t = 2; t < t_end; ++t) {
+    const double x0 = at(t);
+    const double y0 = c.a0 * x0 + c.a1 * x1 + c.a2 * x2 + c.b1 * y1 + c.b2 * y2;
+    x2 = x1;
+    x1 = x0;
+    y2 = y1;
+    y1 = y0;
+    keep(t, y0);
+  }
+}
+
 }  // namespace
 
 std::vector<double> filter_j211(std::span<const double> x, double dt_s, double cfc) {
@@ -60,19 +97,17 @@ std::vector<double> filter_j211(std::span<const double> x, double dt_s, double c
   const double radius = std::sqrt(std::max(-c.b2, 1e-300));
   const auto decay = static_cast<std::size_t>(std::ceil(std::log(1e-7) / std::log(radius)));
   const std::size_t ext = std::min(n - 1, std::max({std::size_t{100}, ten_ms, decay}));
-  // Point-reflected extension keeps value and slope continuous at both ends.
-  std::vector<double> w(n + 2 * ext);
-  for (std::size_t k = 0; k < ext; ++k) {
-    w[ext - 1 - k] = 2.0 * x[0] - x[k + 1];
-    w[ext + n + k] = 2.0 * x[n - 1] - x[n - 2 - k];
-  }
-  std::copy(x.begin(), x.end(), w.begin() + static_cast<std::ptrdiff_t>(ext));
+  // Point-reflected extension keeps value and slope continuous at both ends:
+  // w[ext - 1 - k] = 2 x[0] - x[k + 1], w[ext + n + k] = 2 x[n - 1] - x[n - 2 - k].
+  std::vector<double> w;
+  w.reserve(n + 2 * ext);
+  for (std::size_t k = ext; k-- > 0;) w.push_back(2.0 * x[0] - x[k + 1]);
+  w.insert(w.end(), x.begin(), x.end());
+  for (std::size_t k = 0; k < ext; ++k) w.push_back(2.0 * x[n - 1] - x[n - 2 - k]);
   run_two_pole(c, w);
-  std::reverse(w.begin(), w.end());
-  run_two_pole(c, w);
-  std::reverse(w.begin(), w.end());
-  return {w.begin() + static_cast<std::ptrdiff_t>(ext),
-          w.begin() + static_cast<std::ptrdiff_t>(ext + n)};
+  std::vector<double> y(n);
+  run_two_pole_backward(c, w, ext, n, y.data());
+  return y;
 }
 
 double j211_gain(double cfc, double dt_s, double f_hz) {

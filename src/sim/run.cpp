@@ -257,13 +257,29 @@ struct SettleObserver {
   }
 };
 
-json peak_json(const ChannelSet& rec, Channel x, Channel y, Channel z, int cfc, std::size_t n) {
+// A channel J211-filtered at `cfc`: compute_injury's own filtered series where it used that class
+// (the same input, dt and class, so the same numbers), else filtered here.
+struct FilteredSource {
+  const ChannelSet& rec;
+  const FilteredChannels& injury_filtered;
+  const InjuryResults& injury;
+  std::vector<double> operator()(Channel c, int cfc) const {
+    const std::vector<double>& pre = injury_filtered[static_cast<std::size_t>(c)];
+    const int applied = injury.cfc[static_cast<std::size_t>(channel_info(c).group)];
+    if (cfc > 0 && applied == cfc && !pre.empty() && pre.size() == rec[c].size()) return pre;
+    return filter_j211(rec[c], rec.dt_s, cfc);
+  }
+};
+
+json peak_json(const FilteredSource& source, Channel x, Channel y, Channel z, int cfc, std::size_t n) {
   std::array<std::vector<double>, 3> f;
   const Channel cs[3] = {x, y, z};
   for (int k = 0; k < 3; ++k) {
-    const auto& raw = rec[cs[k]];
+    const auto& raw = source.rec[cs[k]];
     const std::span<const double> used(raw.data(), n);
-    f[static_cast<std::size_t>(k)] = n > 2 ? filter_j211(used, rec.dt_s, cfc) : std::vector<double>(used.begin(), used.end());
+    f[static_cast<std::size_t>(k)] = n > 2 && n == raw.size() ? source(cs[k], cfc)
+                                     : n > 2                  ? filter_j211(used, source.rec.dt_s, cfc)
+                                                              : std::vector<double>(used.begin(), used.end());
   }
   double px = 0, py = 0, pz = 0, pr = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -442,13 +458,6 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
     ChannelSet used = injury_record;
     for (auto& v : used.values)
       if (!v.empty()) v.resize(n_done);
-    json peaks;
-    peaks["head"] = peak_json(used, Channel::kHeadAx, Channel::kHeadAy, Channel::kHeadAz, kDefaultCfc[0], n_done);
-    peaks["chest"] = peak_json(used, Channel::kChestAx, Channel::kChestAy, Channel::kChestAz, kDefaultCfc[1], n_done);
-    peaks["pelvis"] = peak_json(used, Channel::kPelvisAx, Channel::kPelvisAy, Channel::kPelvisAz, kDefaultCfc[2], n_done);
-    peaks["cfc"] = {{"head", kDefaultCfc[0]}, {"chest", kDefaultCfc[1]}, {"pelvis", kDefaultCfc[2]},
-                    {"note", "SAE J211-1 filtered, segment axes, SAE J211 signs, accelerometer reading (gravity included)"}};
-    s["peaks"] = peaks;
     InjuryOptions io;
     io.si_until_s = m.si_until;
     // Head strikes: contact events of the head surface that begin with a normal approach speed of
@@ -458,7 +467,17 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
     for (const ContactEvent& e : d.contact.events)
       if (m.contact.surfaces[static_cast<std::size_t>(e.surface)].name == "head" && e.impact_velocity >= kStrikeSpeed)
         io.head_contact_intervals.emplace_back(e.start_time, std::isnan(e.end_time) ? t_reached : e.end_time);
-    const InjuryResults ir = compute_injury(used, io);
+    // Criteria first: their filtered channels serve the peaks below (summary key order unchanged).
+    FilteredChannels injury_filtered;
+    const InjuryResults ir = compute_injury(used, io, injury_filtered);
+    const FilteredSource filtered{used, injury_filtered, ir};
+    json peaks;
+    peaks["head"] = peak_json(filtered, Channel::kHeadAx, Channel::kHeadAy, Channel::kHeadAz, kDefaultCfc[0], n_done);
+    peaks["chest"] = peak_json(filtered, Channel::kChestAx, Channel::kChestAy, Channel::kChestAz, kDefaultCfc[1], n_done);
+    peaks["pelvis"] = peak_json(filtered, Channel::kPelvisAx, Channel::kPelvisAy, Channel::kPelvisAz, kDefaultCfc[2], n_done);
+    peaks["cfc"] = {{"head", kDefaultCfc[0]}, {"chest", kDefaultCfc[1]}, {"pelvis", kDefaultCfc[2]},
+                    {"note", "SAE J211-1 filtered, segment axes, SAE J211 signs, accelerometer reading (gravity included)"}};
+    s["peaks"] = peaks;
     // summary.json `injury` holds plain numbers (criteria and their times); the rest of the
     // injury module's report (case names, Brinkley detail, what could not be computed) goes to
     // `injury_details`.
@@ -471,7 +490,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
       json pt;
       auto peak_of = [&](Channel c) {
         double p = 0;
-        for (double v : filter_j211(used[c], used.dt_s, kDefaultCfc[6])) p = std::max(p, v);
+        for (double v : filtered(c, kDefaultCfc[6])) p = std::max(p, v);
         return p;
       };
       pt["lap_left"] = peak_of(Channel::kLapLeftTension);
