@@ -55,7 +55,8 @@ int count_digits(std::uint64_t n) {
 // to under 7e-4 of the last pair's unit, short of the next digit (the true fractions are whole
 // hundredths). tests/io/shortest_double_test checks all 10^8 values of n.
 
-void write_eight_digits(char* p, std::uint32_t n) {
+namespace shortest_double {
+inline void eight_digits(char* p, std::uint32_t n) {
   constexpr std::uint64_t kScale = (std::uint64_t{1} << 57) / 1000000 + 1;
   constexpr std::uint64_t kFraction = (std::uint64_t{1} << 57) - 1;
   std::uint64_t y = std::uint64_t{n} * kScale;
@@ -67,6 +68,9 @@ void write_eight_digits(char* p, std::uint32_t n) {
   y = (y & kFraction) * 100;
   std::memcpy(p + 6, shortest_double::kDigitPairs + 2 * (y >> 57), 2);
 }
+}  // namespace shortest_double
+
+void write_eight_digits(char* p, std::uint32_t n) { shortest_double::eight_digits(p, n); }
 
 namespace shortest_double {
 
@@ -75,13 +79,13 @@ namespace shortest_double {
 inline void write_digits24(char* buf, std::uint64_t n) {
   constexpr std::uint64_t k8 = 100000000ull;
   if (n < k8) {
-    write_eight_digits(buf + 16, static_cast<std::uint32_t>(n));
+    eight_digits(buf + 16, static_cast<std::uint32_t>(n));
     return;
   }
   std::uint64_t high = n / k8;
-  write_eight_digits(buf + 16, static_cast<std::uint32_t>(n - high * k8));
+  eight_digits(buf + 16, static_cast<std::uint32_t>(n - high * k8));
   const std::uint64_t top = high / k8;  // the 17th digit, 0..9
-  write_eight_digits(buf + 8, static_cast<std::uint32_t>(high - top * k8));
+  eight_digits(buf + 8, static_cast<std::uint32_t>(high - top * k8));
   buf[7] = static_cast<char>('0' + top);
 }
 
