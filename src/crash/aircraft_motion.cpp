@@ -83,7 +83,7 @@ AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, 
   tr.position.reserve(n);
   tr.velocity.reserve(n);
   tr.acceleration.reserve(n);
-  tr.attitude.reserve(n);
+  tr.attitude.reserve(rotating ? n : 1);
   tr.body_rate.reserve(n);
   if (!rotating) {
     // The same RK4 with only p and v (the attitude is q_fixed, the rate stays the initial one):
@@ -91,6 +91,7 @@ AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, 
     // the general loop below (no FMA: -ffp-contract=off), so the same bits, at a third of the
     // cost; tests/crash compare the two loops bit for bit. Here k1.p = v, k2.p = v + h k1.v,
     // k3.p = v + h k2.v, k4.p = v + dt k3.v, and k3.v = k2.v (the same time).
+    tr.attitude.push_back(q_fixed);  // one entry: the attitude of every point (evaluate_aircraft)
     Vec3 p = Vec3::Zero(), v = m.initial_attitude * m.initial_velocity;
     const double h = 0.5 * dt, sixth = dt / 6.0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -100,7 +101,6 @@ AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, 
       tr.position.push_back(p);
       tr.velocity.push_back(v);
       tr.acceleration.push_back(a1);
-      tr.attitude.push_back(q_fixed);
       tr.body_rate.push_back(m.initial_angular_velocity);
       if (i + 1 == n) break;
       const Vec3 p2 = v + h * a1;
@@ -156,7 +156,10 @@ void evaluate_aircraft(const CrashModel& m, const AircraftTrajectory& tr, double
   out.position = h00 * tr.position[i] + h10 * h * tr.velocity[i] + h01 * tr.position[j] + h11 * h * tr.velocity[j];
   out.velocity =
       h00 * tr.velocity[i] + h10 * h * tr.acceleration[i] + h01 * tr.velocity[j] + h11 * h * tr.acceleration[j];
-  const Quat q = tr.attitude[i].slerp(s, tr.attitude[j]);
+  // A single attitude is that of every point (no angular motion): the same slerp of two equal
+  // quaternions as when it was stored at each point, so the same bits.
+  const std::size_t qi = tr.attitude.size() == 1 ? 0 : i, qj = tr.attitude.size() == 1 ? 0 : j;
+  const Quat q = tr.attitude[qi].slerp(s, tr.attitude[qj]);
   out.rotation = q.toRotationMatrix();
   const Vec3 w_body = (1 - s) * tr.body_rate[i] + s * tr.body_rate[j];
   out.angular_velocity = out.rotation * w_body;

@@ -42,7 +42,7 @@ struct AircraftTrajectory {
   double dt = 0.0;
   std::vector<double> t;
   std::vector<Vec3> position, velocity, acceleration;  // inertial
-  std::vector<Quat> attitude;                          // aircraft -> inertial
+  std::vector<Quat> attitude;  // aircraft -> inertial; one entry when constant (no angular motion)
   std::vector<Vec3> body_rate;                         // aircraft axes, rad/s
 };
 

@@ -10,6 +10,11 @@
 namespace seatsim {
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content, FileSync sync) {
+  write_file_atomic_pieces(path, [&](const PieceSink& sink) { sink(content); }, sync);
+}
+
+void write_file_atomic_pieces(const std::filesystem::path& path, const std::function<void(const PieceSink&)>& produce,
+                              FileSync sync) {
   // Unique per process and call (threads of a sweep write at once), in the target's folder so the
   // rename stays on one file system.
   static std::atomic<unsigned> counter{0};
@@ -17,7 +22,16 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
       path.parent_path() / fmt::format(".{}.tmp-{}-{}", path.filename().string(), ::getpid(), counter++);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw std::runtime_error(fmt::format("{}: cannot write", tmp.string()));
-  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  bool ok = true;
+  try {
+    produce([&](std::string_view piece) {
+      if (ok && !piece.empty()) ok = std::fwrite(piece.data(), 1, piece.size(), f) == piece.size();
+    });
+  } catch (...) {
+    std::fclose(f);
+    std::remove(tmp.c_str());
+    throw;
+  }
   const bool flushed = std::fflush(f) == 0 && (sync == FileSync::page_cache || ::fsync(fileno(f)) == 0);
   const bool closed = std::fclose(f) == 0;
   if (!closed && ok && flushed) {

@@ -2,6 +2,7 @@
 // Output files are written under a temporary name and renamed when complete, so a reader (or a
 // user) never sees a half-written file under its final name.
 #include <filesystem>
+#include <functional>
 #include <string_view>
 
 namespace seatsim {
@@ -16,5 +17,14 @@ enum class FileSync { durable, page_cache };
 // Writes `content` to `path` atomically (same-directory temporary + rename). Throws
 // std::runtime_error naming the path on failure.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content, FileSync sync = FileSync::durable);
+
+// Appends one piece of the file's content (write_file_atomic_pieces).
+using PieceSink = std::function<void(std::string_view)>;
+
+// The same, the content made in pieces: `produce` is called once and hands each piece, in
+// order, to the sink it is given (the file is their concatenation), so a large text (channels.csv)
+// need not be held whole. An exception from `produce` leaves no file and no temporary.
+void write_file_atomic_pieces(const std::filesystem::path& path, const std::function<void(const PieceSink&)>& produce,
+                              FileSync sync = FileSync::durable);
 
 }  // namespace seatsim

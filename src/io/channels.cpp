@@ -12,21 +12,28 @@ int ChannelTable::column(const std::string& name) const {
   return -1;
 }
 
-std::string to_csv(const ChannelTable& t) {
+void write_csv_pieces(const ChannelTable& t, const std::function<void(std::string_view)>& sink) {
+  const std::size_t n = t.names.size();
+  // A row is at most 24 characters and a separator per number, plus the scratch space the last
+  // number's writer may touch; the buffer holds a piece of some 64 KiB and one row more.
+  constexpr std::size_t kPiece = 64 * 1024;
+  const std::size_t row_max = n * 25 + kShortestDoubleSpace;
   std::size_t header = 0;
   for (const std::string& name : t.names) header += name.size() + 1;
-  // One allocation for the whole text: at most 24 characters and a separator per number, and the
-  // scratch space the last number's writer may touch; cut to the written length at the end.
-  std::string out(header + t.values.size() * 25 + kShortestDoubleSpace, '\0');
-  char* p = out.data();
-  for (std::size_t i = 0; i < t.names.size(); ++i) {
+  std::string buf(std::max(header, kPiece) + row_max, '\0');
+  char* const start = buf.data();
+  char* p = start;
+  for (std::size_t i = 0; i < n; ++i) {
     if (i) *p++ = ',';
     p = std::copy(t.names[i].begin(), t.names[i].end(), p);
   }
   *p++ = '\n';
-  const std::size_t n = t.names.size();
   const double* v = t.values.data();
   for (std::size_t r = 0; r < t.rows(); ++r) {
+    if (static_cast<std::size_t>(p - start) >= kPiece) {
+      sink(std::string_view(start, static_cast<std::size_t>(p - start)));
+      p = start;
+    }
     // Each number in shortest round-trip form, the text of fmt::format("{}", x) (io/shortest_double.hpp).
     for (std::size_t c = 0; c < n; ++c) {
       p = write_shortest_double(*v++, p);
@@ -34,7 +41,13 @@ std::string to_csv(const ChannelTable& t) {
     }
     p[-1] = '\n';
   }
-  out.resize(static_cast<std::size_t>(p - out.data()));
+  sink(std::string_view(start, static_cast<std::size_t>(p - start)));
+}
+
+std::string to_csv(const ChannelTable& t) {
+  std::string out;
+  out.reserve(t.values.size() * 19 + 4096);  // ~18 characters a number in a run's table
+  write_csv_pieces(t, [&](std::string_view piece) { out += piece; });
   return out;
 }
 

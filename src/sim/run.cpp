@@ -559,7 +559,8 @@ void write_outputs(const RunOutput& out, const std::filesystem::path& dir) {
   // Atomic but not fsync'd (io/atomic_file.hpp): a run can be made again; the sweep's journal is
   // what must survive a crash, and it keeps its fsync.
   constexpr FileSync sync = FileSync::page_cache;
-  write_file_atomic(dir / "channels.csv", to_csv(out.channels), sync);
+  // Streamed in pieces: the ~2 MB of text is never held whole (its pages cost more than its digits).
+  write_file_atomic_pieces(dir / "channels.csv", [&](const PieceSink& sink) { write_csv_pieces(out.channels, sink); }, sync);
   write_file_atomic(dir / "model.json", model, sync);
   write_file_atomic(dir / "timing.json", out.timing.dump(2) + "\n", sync);
   write_file_atomic(dir / "summary.json", summary, sync);

@@ -91,9 +91,30 @@ TEST(AircraftMotion, NonRotatingPathHasTheGeneralLoopsBits) {
                    !same_bits(tr.acceleration[i], r.acceleration[i]);
     EXPECT_EQ(differing, 0u) << "dt " << dt;
     const Quat q = Quat(m.initial_attitude).normalized();
-    EXPECT_EQ(tr.attitude.back().coeffs(), q.coeffs());
+    ASSERT_EQ(tr.attitude.size(), 1u);  // constant: stored once
+    EXPECT_EQ(tr.attitude.front().coeffs(), q.coeffs());
     EXPECT_EQ(tr.body_rate.back(), Vec3::Zero());
   }
+}
+
+TEST(AircraftMotion, ConstantAttitudeStoredOnceEvaluatesAsWhenStoredAtEveryPoint) {
+  using namespace aircraft_motion_test;
+  CrashModel m = sled(16, 0.09, 13.4);
+  m.initial_attitude = Eigen::AngleAxisd(0.17, Vec3(0.3, 1.0, 0.2).normalized()).toRotationMatrix();
+  const AircraftTrajectory compact = integrate_aircraft_motion(m, 0.2);
+  AircraftTrajectory full = compact;
+  full.attitude.assign(full.t.size(), compact.attitude.front());
+  std::size_t differing = 0;
+  for (int k = 0; k <= 20000; ++k) {
+    const double t = 0.2 * k / 20000.0 + 3.3e-7;  // between the tabulated points
+    AircraftState a, b;
+    evaluate_aircraft(m, compact, t, a);
+    evaluate_aircraft(m, full, t, b);
+    differing += std::memcmp(a.rotation.data(), b.rotation.data(), sizeof(double) * 9) != 0 ||
+                 !same_bits(a.angular_velocity, b.angular_velocity) || !same_bits(a.acceleration, b.acceleration) ||
+                 !same_bits(a.position, b.position) || !same_bits(a.velocity, b.velocity);
+  }
+  EXPECT_EQ(differing, 0u);
 }
 
 TEST(AircraftMotion, HalfSineMatchesClosedFormAtEveryPoint) {
