@@ -20,25 +20,20 @@ struct Columns {
   const double* y;
   const double* z;
   const double* r;
-  const double* ex;  // world half-extents of each surface (<= r)
-  const double* ey;
-  const double* ez;
 };
 
-// row[j] = n.c_j - h - min(r_j, |n|.e_j): each surface's clearance from one plane, bounded by its
-// sphere and by its box (vectorised: the restrict-qualified pointers spare the compiler its
-// aliasing checks).
+// row[j] = n.c_j - h - r_j: each surface's bounding-sphere clearance from one plane (vectorised:
+// the restrict-qualified pointers spare the compiler its aliasing checks). Spheres, not the
+// surfaces' world boxes |R| a: in the sled case (3 planes, most surfaces far from all of them)
+// the boxes cost more per evaluation (a 3 x 3 product per surface) than the few extra candidates
+// they would reject, which the bounding-ellipsoid test (surely_apart) rejects next anyway.
 void row_clearances(const Vec3& n, double h, const Columns& c, std::size_t ns, double* __restrict row) {
   const double* __restrict x = c.x;
   const double* __restrict y = c.y;
   const double* __restrict z = c.z;
   const double* __restrict r = c.r;
-  const double* __restrict ex = c.ex;
-  const double* __restrict ey = c.ey;
-  const double* __restrict ez = c.ez;
-  const double nx = n.x(), ny = n.y(), nz = n.z(), ax = std::abs(nx), ay = std::abs(ny), az = std::abs(nz);
-  for (std::size_t j = 0; j < ns; ++j)
-    row[j] = nx * x[j] + ny * y[j] + nz * z[j] - h - std::min(r[j], ax * ex[j] + ay * ey[j] + az * ez[j]);
+  const double nx = n.x(), ny = n.y(), nz = n.z();
+  for (std::size_t j = 0; j < ns; ++j) row[j] = nx * x[j] + ny * y[j] + nz * z[j] - h - r[j];
 }
 
 // row[j] = max(row[j], |u.c_j - hu| - bu - r_j, |v.c_j - hv| - bv - r_j): beyond an edge of the
@@ -66,7 +61,7 @@ std::size_t find_candidate_pairs(const ContactModel& m, ContactState& s, double 
   double* y = s.surface_y.data();
   double* z = s.surface_z.data();
   const double* radius = s.surface_radius.data();
-  // Surface centres, and the box that holds every surface.
+  // Surface centres, and the box that holds every surface's bounding sphere.
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
   for (std::size_t j = 0; j < ns; ++j) {
@@ -74,17 +69,12 @@ std::size_t find_candidate_pairs(const ContactModel& m, ContactState& s, double 
     x[j] = c.x();
     y[j] = c.y();
     z[j] = c.z();
-    // World half-extents of the surface's local box (semi-axes; a cylinder's r, r, L), |R| a,
-    // and no more than the bounding radius.
-    const Vec3 reach = (in.surfaces[j].rotation.cwiseAbs() * m.surfaces[j].shape.semi_axes).cwiseMin(radius[j]);
-    lo = lo.cwiseMin(c - reach);
-    hi = hi.cwiseMax(c + reach);
-    s.surface_reach_x[j] = reach.x();
-    s.surface_reach_y[j] = reach.y();
-    s.surface_reach_z[j] = reach.z();
+    const Vec3 r = Vec3::Constant(radius[j]);
+    lo = lo.cwiseMin(c - r);
+    hi = hi.cwiseMax(c + r);
   }
   const Vec3 box_centre = 0.5 * (lo + hi), box_half = 0.5 * (hi - lo);
-  const Columns xyzr{x, y, z, radius, s.surface_reach_x.data(), s.surface_reach_y.data(), s.surface_reach_z.data()};
+  const Columns xyzr{x, y, z, radius};
   double* row = s.cell_test.data();
 
   std::uint32_t* list = s.touching.data();
@@ -101,7 +91,7 @@ std::size_t find_candidate_pairs(const ContactModel& m, ContactState& s, double 
     const double h = n.dot(f.position) + s.plane_local_offset[i];
     // The whole occupant clear of the plane: the box's support along -n is |n|.half.
     if (n.dot(box_centre) - h - n.cwiseAbs().dot(box_half) > kMargin) continue;
-    // Per surface: the clearance n.(c - q) of its bounding sphere or box, whichever is nearer.
+    // Per surface: the clearance n.(c - q) - R_bound of its bounding sphere.
     row_clearances(n, h + kMargin, xyzr, ns, row);
     if (plane.plane.bounded && !all_planes) {
       // Evaluation only (a commit records the geometry of every crossing pair, beyond the edges

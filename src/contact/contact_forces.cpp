@@ -11,12 +11,31 @@ namespace seatsim {
 
 void compute_surface_motions(const ContactModel& m, std::span<const RigidMotion> segments, std::span<RigidMotion> surfaces) {
   assert(surfaces.size() >= m.surfaces.size());
-  for (std::size_t i = 0; i < m.surfaces.size(); ++i) {
-    const ContactSurface& s = m.surfaces[i];
-    const RigidMotion& seg = segments[static_cast<std::size_t>(s.segment)];
-    RigidMotion& out = surfaces[i];
-    out.position = seg.position + seg.rotation * s.offset;
-    out.rotation = seg.rotation * s.orientation;
+  // Local bounds and pointers: the stores through `out` could otherwise alias the model's vector.
+  const ContactSurface* model_surfaces = m.surfaces.data();
+  const std::size_t count = m.surfaces.size();
+  const RigidMotion* seg_motion = segments.data();
+  RigidMotion* out_motion = surfaces.data();
+  for (std::size_t i = 0; i < count; ++i) {
+    const ContactSurface& s = model_surfaces[i];
+    const RigidMotion& seg = seg_motion[static_cast<std::size_t>(s.segment)];
+    const Mat3& r = seg.rotation;
+    RigidMotion& out = out_motion[i];
+    // z = R 0: component i is the sum of the signed zeros R(i,k) * 0, -0 only when all three are
+    // (IEEE 754, round to nearest), whatever the order of the sum. Exact for a finite R; a
+    // non-finite entry (a diverged state) makes its row NaN.
+    const Vec3 z = (r.col(0) * 0.0 + r.col(1) * 0.0) + r.col(2) * 0.0;
+    // p + R o, bit for bit: with a zero offset R o is z.
+    out.position = seg.position + (s.zero_offset ? z : Vec3(r * s.offset));
+    if (s.identity_orientation) {
+      // (R I)(i,j) sums R(i,j) and two signed zeros R(i,k) * 0: R(i,j) unless it is zero, and then
+      // -0 only when all of row i are; that is R(i,j) + z(i), bit for bit (every built-in surface).
+      out.rotation.col(0) = r.col(0) + z;
+      out.rotation.col(1) = r.col(1) + z;
+      out.rotation.col(2) = r.col(2) + z;
+    } else {
+      out.rotation = r * s.orientation;
+    }
     out.velocity = point_velocity(seg, out.position);
     out.angular_velocity = seg.angular_velocity;
   }

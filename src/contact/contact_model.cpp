@@ -6,6 +6,19 @@
 
 namespace seatsim {
 
+namespace contact_model {
+// Bitwise +0 and 1 (a -0 entry would flip the sign of a zero product: the shortcuts of
+// compute_surface_motions are exact only for these).
+bool is_plus_zero(double x) { return x == 0.0 && !std::signbit(x); }
+bool is_exact_identity(const Mat3& r) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (i == j ? r(i, j) != 1.0 : !is_plus_zero(r(i, j))) return false;
+  return true;
+}
+bool is_exact_zero(const Vec3& v) { return is_plus_zero(v.x()) && is_plus_zero(v.y()) && is_plus_zero(v.z()); }
+}  // namespace contact_model
+
 int add_surface(ContactModel& m, std::string name, const SurfaceShape& shape, int segment, const Vec3& offset,
                 const Mat3& orientation) {
   ContactSurface s;
@@ -15,6 +28,8 @@ int add_surface(ContactModel& m, std::string name, const SurfaceShape& shape, in
   s.offset = offset;
   s.orientation = orientation;
   s.bounding_radius = bounding_radius(shape);
+  s.identity_orientation = contact_model::is_exact_identity(orientation);
+  s.zero_offset = contact_model::is_exact_zero(offset);
   m.surfaces.push_back(std::move(s));
   return static_cast<int>(m.surfaces.size()) - 1;
 }
@@ -55,6 +70,9 @@ void check_contact_model(const ContactModel& m) {
     if (!(s.shape.semi_axes.minCoeff() > 0.0)) fail(where + " dimensions", "a non-positive value", "all > 0 m");
     if (!(s.orientation.transpose() * s.orientation).isIdentity(1e-9) || s.orientation.determinant() < 0.0)
       fail(where + " orientation", "a matrix that is not a rotation", "orthonormal, det +1");
+    if (s.identity_orientation != contact_model::is_exact_identity(s.orientation) ||
+        s.zero_offset != contact_model::is_exact_zero(s.offset))
+      fail(where + " derived flags", "identity_orientation or zero_offset out of date", "as add_surface sets them");
   }
   for (const auto& p : m.planes) {
     const std::string where = "plane '" + p.name + "'";
@@ -116,9 +134,6 @@ ContactState make_contact_state(const ContactModel& m) {
   s.surface_x.assign(m.surfaces.size(), 0.0);
   s.surface_y.assign(m.surfaces.size(), 0.0);
   s.surface_z.assign(m.surfaces.size(), 0.0);
-  s.surface_reach_x.assign(m.surfaces.size(), 0.0);
-  s.surface_reach_y.assign(m.surfaces.size(), 0.0);
-  s.surface_reach_z.assign(m.surfaces.size(), 0.0);
   s.surface_radius.resize(m.surfaces.size());
   for (std::size_t j = 0; j < m.surfaces.size(); ++j) s.surface_radius[j] = m.surfaces[j].bounding_radius;
   s.surface_form_axes2.resize(m.surfaces.size());

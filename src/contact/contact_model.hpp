@@ -33,6 +33,9 @@ struct ContactSurface {
   Vec3 offset = Vec3::Zero();            // surface centre from the segment CoM, segment axes, m
   Mat3 orientation = Mat3::Identity();   // surface axes in segment axes (columns)
   double bounding_radius = 0.0;          // m, derived by add_surface (cheap rejection)
+  // Derived by add_surface (compute_surface_motions' shortcuts; check_contact_model verifies them):
+  bool identity_orientation = false;     // orientation is exactly I (+0 off the diagonal): surface axes are the segment's
+  bool zero_offset = false;              // offset is exactly (+0, +0, +0): centred on the segment CoM
 };
 
 // A plane fixed to a moving frame (index into the frames passed at evaluation).
@@ -136,9 +139,8 @@ struct ContactState {
   std::vector<std::uint8_t> geometry;          // (pairs) PairGeometry of the last commit evaluation
   std::vector<double> surface_x, surface_y, surface_z;  // (surfaces) centres, world, m
   std::vector<double> surface_radius;          // (surfaces) bounding radii, m: copied from the model
-  std::vector<double> surface_reach_x, surface_reach_y, surface_reach_z;  // (surfaces) world half-extents, m
   std::vector<Vec3> surface_form_axes2;        // (surfaces) bounding_ellipsoid_axes2, m^2: from the model
-  std::vector<double> cell_test;               // (surfaces) per plane: clearance of the bounding sphere or box - margin, m; < 0: candidate
+  std::vector<double> cell_test;               // (surfaces) per plane: clearance of the bounding sphere - margin, m; < 0: candidate
   std::vector<std::uint32_t> candidate_surfaces;  // (surfaces) per plane: the surfaces with cell_test < 0
   std::vector<std::uint32_t> cell_pair_begin;  // (planes x surfaces + 1) the pairs of cell i * surfaces + j:
   std::vector<std::uint32_t> cell_pairs;       // (pairs) cell_pairs[cell_pair_begin[c] .. cell_pair_begin[c + 1]), ascending

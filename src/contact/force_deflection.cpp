@@ -31,13 +31,16 @@ double unloading_force(const ForceDeflectionCurve& c, double du, double fu, doub
 
 // Reloading line from (dr, Fr) towards the point where the loading curve was left, (dc, L(dc)),
 // followed until it meets the loading curve: below dc the lower of line and curve, from dc on the
-// curve itself.
+// curve itself. fc = L(dc), passed in (ForceDeflectionState::curve_force, or computed).
+double reloading_force(const ForceDeflectionCurve& c, double dr, double fr, double dc, double fc, double d) {
+  if (d >= dc || dc <= dr) return loading_force(c, d);
+  const double line = fr + (fc - fr) * (d - dr) / (dc - dr);
+  return std::min(std::max(line, 0.0), loading_force(c, d));
+}
 double reloading_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d) {
   const double dc = s.curve_deflection;
   if (d >= dc || dc <= s.reload_deflection) return loading_force(c, d);
-  const double fc = loading_force(c, dc);
-  const double line = s.reload_force + (fc - s.reload_force) * (d - s.reload_deflection) / (dc - s.reload_deflection);
-  return std::min(std::max(line, 0.0), loading_force(c, d));
+  return reloading_force(c, s.reload_deflection, s.reload_force, dc, loading_force(c, dc), d);
 }
 
 // Deformation up to point 2 is elastic (the paper: unloading before point 2 runs down the
@@ -49,26 +52,19 @@ bool is_plastic(const ForceDeflectionCurve& c, double d) { return d > c.deflecti
 double static_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d) {
   if (d <= 0.0) return 0.0;
   const bool decreasing = d < s.deflection;
+  // The committed state's constants come from commit_deflection (curve_force, turn_force).
   switch (s.branch) {
     case FdBranch::loading:
-      if (decreasing && is_plastic(c, s.deflection))
-        return unloading_force(c, s.deflection, loading_force(c, s.deflection), d);
+      // On the loading curve the committed point is where it was last left: curve_force = L(deflection).
+      if (decreasing && is_plastic(c, s.deflection)) return unloading_force(c, s.deflection, s.curve_force, d);
       return loading_force(c, d);
     case FdBranch::unloading:
       if (decreasing || d == s.deflection) return unloading_force(c, s.unload_deflection, s.unload_force, d);
-      {
-        // A reload would start here, at the committed point on the unloading curve.
-        ForceDeflectionState r = s;
-        r.reload_deflection = s.deflection;
-        r.reload_force = unloading_force(c, s.unload_deflection, s.unload_force, s.deflection);
-        return reloading_force(c, r, d);
-      }
+      // A reload would start here, at the committed point on the unloading curve.
+      return reloading_force(c, s.deflection, s.turn_force, s.curve_deflection, s.curve_force, d);
     case FdBranch::reloading:
-      if (decreasing) {
-        const double fu = reloading_force(c, s, s.deflection);
-        return unloading_force(c, s.deflection, fu, d);
-      }
-      return reloading_force(c, s, d);
+      if (decreasing) return unloading_force(c, s.deflection, s.turn_force, d);
+      return reloading_force(c, s.reload_deflection, s.reload_force, s.curve_deflection, s.curve_force, d);
   }
   return 0.0;
 }
@@ -85,6 +81,8 @@ void commit_deflection(const ForceDeflectionCurve& c, ForceDeflectionState& s, d
     s.branch = FdBranch::loading;
     s.deflection = 0.0;
     s.curve_deflection = 0.0;
+    s.curve_force = 0.0;
+    s.turn_force = 0.0;
     return;
   }
   const double d0 = s.deflection;
@@ -119,6 +117,13 @@ void commit_deflection(const ForceDeflectionCurve& c, ForceDeflectionState& s, d
   s.deflection = d;
   if (s.branch == FdBranch::loading) s.curve_deflection = d;
   s.max_deflection = std::max(s.max_deflection, d);
+  // static_force's constants of the new committed state.
+  s.curve_force = loading_force(c, s.curve_deflection);
+  switch (s.branch) {
+    case FdBranch::loading: s.turn_force = 0.0; break;
+    case FdBranch::unloading: s.turn_force = unloading_force(c, s.unload_deflection, s.unload_force, d); break;
+    case FdBranch::reloading: s.turn_force = reloading_force(c, s, d); break;
+  }
 }
 
 void check_force_deflection_curve(const ForceDeflectionCurve& c, std::string_view what) {

@@ -30,6 +30,12 @@ struct ForceDeflectionState {        // lives in the simulation state, never in 
   // (curve_deflection, loading_force(curve_deflection)). Equals unload_deflection after a single
   // unloading; stays put when a partial reload is itself unloaded again (see docs/contact.md).
   double curve_deflection = 0.0;
+  // Derived by commit_deflection (static_force's constants of the committed state, the same
+  // values it would compute at each evaluation; 0 in a fresh state, where they are not needed):
+  double curve_force = 0.0;          // N, loading_force(curve_deflection): where reloading lines aim
+  double turn_force = 0.0;           // N, unloading: the unloading curve's force at `deflection` (a
+                                     // reload starts there); reloading: the reload line's force there
+                                     // (an unloading starts there); loading: unused
 };
 
 // Throws std::invalid_argument naming `what` unless deflections are > 0 and strictly increasing,
