@@ -29,7 +29,8 @@ Plane plane_at(const Vec3& point, const Vec3& normal) {
   return p;
 }
 
-Scene make_scene() {
+// all_planes = false: only the sled case's planes (pan, back, floor; 69 pairs).
+Scene make_scene(bool all_planes = true) {
   Scene s;
   ContactModel& m = s.model;
   m.segment_count = 12;
@@ -78,7 +79,7 @@ Scene make_scene() {
   bag.axis_v = Vec3::UnitZ();
   bag.half_u = 0.25;
   bag.half_v = 0.2;
-  const int p_bag = add_plane(m, "airbag", bag, 0, 0.0);
+  const int p_bag = all_planes ? add_plane(m, "airbag", bag, 0, 0.0) : -1;
   // Cabin: bulkhead, side walls, ceiling, seat ahead (back and lower part), rear wall, consoles,
   // overhead bin edge; all clear of the occupant at this instant (most pairs are far apart).
   const std::array<std::pair<Vec3, Vec3>, 10> cabin = {
@@ -88,11 +89,12 @@ Scene make_scene() {
       std::pair{Vec3(-0.7, 0, 0), Vec3(1, 0, 0)},      std::pair{Vec3(0.8, 0.45, 0), Vec3(-1, -1, 0)},
       std::pair{Vec3(0.8, -0.45, 0), Vec3(-1, 1, 0)},  std::pair{Vec3(0.6, 0, 1.1), Vec3(-1, 0, -1)}};
   std::array<int, 10> p_cabin{};
-  for (int i = 0; i < 10; ++i) p_cabin[i] = add_plane(m, "cabin", plane_at(cabin[i].first, cabin[i].second), 0);
+  for (int i = 0; i < 10 && all_planes; ++i) p_cabin[i] = add_plane(m, "cabin", plane_at(cabin[i].first, cabin[i].second), 0);
   // All 322 pairs: cushions/floor/bag with force, cabin planes record-only.
   const ForceDeflectionCurve pad{{0.01, 0.03, 0.05}, {500.0, 2000.0, 8000.0}, 0.1};
   for (int sf = 0; sf < 23; ++sf) {
     for (int pl : {p_pan, p_back, p_floor, p_bag}) {
+      if (pl < 0) continue;  // no bag plane (all_planes = false)
       ContactPair p;
       p.surface = sf;
       p.plane = pl;
@@ -105,6 +107,7 @@ Scene make_scene() {
       add_pair(m, p);
     }
     for (int pl : p_cabin) {
+      if (!all_planes) break;
       ContactPair p;
       p.surface = sf;
       p.plane = pl;
@@ -158,6 +161,36 @@ void BM_ContactCommit(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_ContactCommit);
+
+// The sled case's share: surface motions and all pairs against its three planes only.
+void BM_ContactSledPlanesWithSurfaceMotions(benchmark::State& st) {
+  Scene s = make_scene(false);
+  const ContactInputs in{s.segments, s.surfaces, s.frames, s.refs};
+  for (auto _ : st) {
+    compute_surface_motions(s.model, s.segments, s.surfaces);
+    evaluate_contacts(s.model, s.state, 0.01, in, s.wrenches);
+    benchmark::DoNotOptimize(s.wrenches.data());
+    benchmark::ClobberMemory();
+  }
+  st.counters["pairs"] = static_cast<double>(s.model.pairs.size());
+}
+BENCHMARK(BM_ContactSledPlanesWithSurfaceMotions);
+
+// One Eq. (3) force of an element on a reloading line (the belts' webbing calls it so, several
+// times per evaluation): loaded past point 2, unloaded, reloaded part way.
+void BM_ContactForceReloading(benchmark::State& st) {
+  const ForceDeflectionCurve c = kDefaultBottomCushion;
+  ForceDeflectionState e;
+  for (double d : {0.02, 0.055, 0.06, 0.04, 0.045}) commit_deflection(c, e, d);
+  double d = 0.046;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(d);
+    double f = contact_force(c, e, d, 0.3);
+    benchmark::DoNotOptimize(f);
+  }
+  st.counters["reloading"] = e.branch == FdBranch::reloading ? 1 : 0;
+}
+BENCHMARK(BM_ContactForceReloading);
 
 }  // namespace
 }  // namespace seatsim
