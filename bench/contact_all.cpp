@@ -179,10 +179,11 @@ BENCHMARK(BM_ContactSledPlanesWithSurfaceMotions);
 // One Eq. (3) force of an element on a reloading line (the belts' webbing calls it so, several
 // times per evaluation): loaded past point 2, unloaded, reloaded part way.
 void BM_ContactForceReloading(benchmark::State& st) {
-  const ForceDeflectionCurve c = kDefaultBottomCushion;
+  // A softening curve (slopes 100, 50, 25 kN/m): its reload line stays below it.
+  const ForceDeflectionCurve c{{0.01, 0.02, 0.04}, {1000.0, 1500.0, 2000.0}, 0.1};
   ForceDeflectionState e;
-  for (double d : {0.02, 0.055, 0.06, 0.04, 0.045}) commit_deflection(c, e, d);
-  double d = 0.046;
+  for (double d : {0.01, 0.03, 0.035, 0.025, 0.028}) commit_deflection(c, e, d);
+  double d = 0.029;
   for (auto _ : st) {
     benchmark::DoNotOptimize(d);
     double f = contact_force(c, e, d, 0.3);
