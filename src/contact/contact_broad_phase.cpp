@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
 namespace seatsim {
 
 namespace contact_broad_phase {
@@ -50,6 +54,27 @@ void row_edge_clearances(const Vec3& u, double hu, double bu, const Vec3& v, dou
     const double ev = std::abs(vx * x[j] + vy * y[j] + vz * z[j] - hv) - bv - r[j];
     row[j] = std::max(row[j], std::max(eu, ev));
   }
+}
+
+// The surfaces with row[j] < 0, ascending, written to near; returns their count. With AVX four
+// at a time: one compare and a sign mask per four (most rows have no candidate among them), then
+// the set bits; the rest branch-free one by one.
+std::size_t compact_candidates(const double* row, std::size_t ns, std::uint32_t* near) {
+  std::size_t count = 0;
+  std::size_t j = 0;
+#if defined(__AVX__)
+  const __m256d zero = _mm256_setzero_pd();
+  for (; j + 4 <= ns; j += 4) {
+    auto mask = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(row + j), zero, _CMP_LT_OQ)));
+    for (; mask != 0; mask &= mask - 1)
+      near[count++] = static_cast<std::uint32_t>(j + static_cast<std::size_t>(__builtin_ctz(mask)));
+  }
+#endif
+  for (; j < ns; ++j) {
+    near[count] = static_cast<std::uint32_t>(j);
+    count += row[j] < 0.0 ? 1 : 0;
+  }
+  return count;
 }
 
 }  // namespace contact_broad_phase
@@ -103,14 +128,10 @@ std::size_t find_candidate_pairs(const ContactModel& m, ContactState& s, double 
       const double hv = v.dot(f.position) + local.axis_v.dot(local.point);
       row_edge_clearances(u, hu, local.half_u + kMargin, v, hv, local.half_v + kMargin, xyzr, ns, row);
     }
-    // Branch-free compaction of the candidate surfaces (most are far from most planes; a branch
-    // per surface would mispredict at every candidate), then their pairs with this plane.
+    // Compaction of the candidate surfaces (most are far from most planes), then their pairs
+    // with this plane.
     std::uint32_t* near = s.candidate_surfaces.data();
-    std::size_t count = 0;
-    for (std::size_t j = 0; j < ns; ++j) {
-      near[count] = static_cast<std::uint32_t>(j);
-      count += row[j] < 0.0 ? 1 : 0;
-    }
+    const std::size_t count = compact_candidates(row, ns, near);
     const std::uint32_t* begin = s.cell_pair_begin.data() + i * ns;
     for (std::size_t c = 0; c < count; ++c)
       for (std::uint32_t e = begin[near[c]]; e < begin[near[c] + 1]; ++e) list[candidates++] = s.cell_pairs[e];

@@ -2,6 +2,7 @@
 // Broad phase of the all-pairs contact evaluation: the surface x plane pairs that may penetrate,
 // found without square roots, so that the exact depth (surface_plane) is computed only for them.
 #include <cstddef>
+#include <cstdint>
 
 #include "contact/contact_forces.hpp"
 #include "contact/contact_model.hpp"
@@ -21,6 +22,12 @@ std::size_t find_candidate_pairs(const ContactModel&, ContactState&, double t, c
 // <= 0) or, if `beyond_edges`, when it lies wholly beyond an edge of a bounded plane: farther
 // from the rectangle along u or v than it reaches along that axis, so its deepest point projects
 // outside the bounds and the pair cannot be in contact.
+// The indices j < ns with row[j] < 0, ascending, written to near (room for ns); returns their
+// count (the per-plane compaction of find_candidate_pairs; vectorised with AVX).
+namespace contact_broad_phase {
+std::size_t compact_candidates(const double* row, std::size_t ns, std::uint32_t* near);
+}
+
 bool surely_apart(const Plane& world, const RigidMotion& surface, const Vec3& axes2, bool beyond_edges);
 
 }  // namespace seatsim

@@ -241,4 +241,27 @@ TEST(BroadPhase, GrazingContactsAreFound) {
   }
 }
 
+TEST(BroadPhase, CompactionKeepsExactlyTheNegativeEntries) {
+  // Independent answer: a plain filter over the row. Lengths 0..70 (the vector part and every
+  // tail length), entries negative, zero of both signs, positive and NaN.
+  std::mt19937 rng(23);
+  std::uniform_int_distribution<int> kind(0, 5);
+  std::uniform_real_distribution<double> value(0.0, 1.0);
+  for (std::size_t ns = 0; ns <= 70; ++ns)
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<double> row(ns);
+      for (double& x : row) {
+        const int k = kind(rng);
+        x = k == 0 ? -value(rng) : k == 1 ? 0.0 : k == 2 ? -0.0 : k == 3 ? std::nan("") : k == 4 ? -1e-300 : value(rng);
+      }
+      std::vector<std::uint32_t> want;
+      for (std::size_t j = 0; j < ns; ++j)
+        if (row[j] < 0.0) want.push_back(static_cast<std::uint32_t>(j));
+      std::vector<std::uint32_t> got(ns + 1, 0xffffffffu);
+      const std::size_t count = contact_broad_phase::compact_candidates(row.data(), ns, got.data());
+      got.resize(count);
+      EXPECT_EQ(got, want) << "ns " << ns;
+    }
+}
+
 }  // namespace seatsim
