@@ -1,10 +1,15 @@
 #include "restraint/belt_wrap.hpp"
+#include "restraint/belt_wrap_lanes.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#if defined(__SSE2__)
+#include <utility>
+
+#if defined(__AVX__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -222,41 +227,75 @@ void arc_lengths(const Path& path, const BeltArcParameter& ap, double* arc_p, do
   return std::signbit(y) ? -a : a;
 }
 
-// Two lanes of doubles (one SSE2 register) and their comparison masks (GCC/Clang vector
-// extensions: the same operations as scalar code, lane by lane, so the same results).
+// Two lanes of doubles (one SSE2 register), four (one AVX register; two SSE2 ones in a build
+// without AVX) and their comparison masks (GCC/Clang vector extensions: the same operations as
+// scalar code, lane by lane, so the same results).
 typedef double BeltLanes2 __attribute__((vector_size(16)));
 typedef long long BeltMask2 __attribute__((vector_size(16)));
+typedef double BeltLanes4 __attribute__((vector_size(32)));
+typedef long long BeltMask4 __attribute__((vector_size(32)));
 
-// atan2_fast on two independent arguments at once: both branches of each of atan2_fast's
-// conditions are computed and the lane's one selected, so each lane gets atan2_fast's result bit
-// for bit; the wrap's four angles go through it in two pairs (psi_p with psi_q; the wrap angle
-// with the application parameter), about the cost of one scalar call per pair. Lanes where
-// atan2_fast defers to libm (both zero, infinite or NaN) are redone by it.
-[[gnu::always_inline]] inline BeltLanes2 atan2_fast2(BeltLanes2 y, BeltLanes2 x) {
+// Bit k set when lane k of a comparison mask is true (one movemask instruction, where testing the
+// lanes one by one extracts each).
+[[gnu::always_inline]] inline int lane_bits(BeltMask2 m) {
+#if defined(__SSE2__)
+  return _mm_movemask_pd((__m128d)m);
+#else
+  return (m[0] != 0 ? 1 : 0) | (m[1] != 0 ? 2 : 0);
+#endif
+}
+[[gnu::always_inline]] inline int lane_bits(BeltMask4 m) {
+#if defined(__AVX__)
+  return _mm256_movemask_pd((__m256d)m);
+#else
+  return lane_bits(BeltMask2{m[0], m[1]}) | (lane_bits(BeltMask2{m[2], m[3]}) << 2);
+#endif
+}
+template <class M>
+[[gnu::always_inline]] inline bool all_lanes(M m) {
+  return lane_bits(m) == (1 << (sizeof(M) / sizeof(long long))) - 1;
+}
+template <class M>
+[[gnu::always_inline]] inline bool any_lane(M m) {
+  return lane_bits(m) != 0;
+}
+
+// atan2_fast on two (or four) independent arguments at once: both branches of each of
+// atan2_fast's conditions are computed and the lane's one selected, so each lane gets
+// atan2_fast's result bit for bit; wrap_planar's four angles go through it in two pairs (psi_p
+// with psi_q; the wrap angle with the application parameter), about the cost of one scalar call
+// per pair, and wrap_belts' angles four strands at a time. Lanes where atan2_fast defers to libm
+// (both zero, infinite or NaN) are redone by it.
+template <class V, class M>
+[[gnu::always_inline]] inline V atan2_lanes_impl(V y, V x) {
   constexpr double kMoreBits = 6.123233995736765886130e-17;  // as in atan2_fast
-  const BeltMask2 sign = {static_cast<long long>(0x8000000000000000ULL), static_cast<long long>(0x8000000000000000ULL)};
-  const BeltLanes2 ax = (BeltLanes2)((BeltMask2)x & ~sign), ay = (BeltLanes2)((BeltMask2)y & ~sign);
-  const BeltMask2 swap = ay > ax;
-  const BeltLanes2 t = (swap ? ax : ay) / (swap ? ay : ax);
-  const BeltMask2 big = t > 0.66;
-  const BeltLanes2 r = big ? (t - 1.0) / (t + 1.0) : t;
-  const BeltLanes2 z = r * r;
-  const BeltLanes2 pz = (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z - 7.500855792314704667340e1) * z -
+  const M sign = M{} | static_cast<long long>(0x8000000000000000ULL);
+  const V ax = (V)((M)x & ~sign), ay = (V)((M)y & ~sign);
+  const M swap = ay > ax;
+  const V t = (swap ? ax : ay) / (swap ? ay : ax);
+  const M big = t > 0.66;
+  const V r = big ? (t - 1.0) / (t + 1.0) : t;
+  const V z = r * r;
+  const V pz = (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z - 7.500855792314704667340e1) * z -
                          1.228866684490136173410e2) * z - 6.485021904942025371773e1;
-  const BeltLanes2 qz = ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) * z + 4.328810604912902668951e2) * z +
+  const V qz = ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) * z + 4.328810604912902668951e2) * z +
                          4.853903996359136964868e2) * z + 1.945506571482613964425e2;
-  BeltLanes2 a = r + r * z * pz / qz;
+  V a = r + r * z * pz / qz;
   a = big ? 0.25 * kPi + (a + 0.5 * kMoreBits) : a;
   a = swap ? (0.5 * kPi - a) + kMoreBits : a;
   a = x < 0.0 ? (kPi - a) + 2.0 * kMoreBits : a;
-  a = (BeltLanes2)((BeltMask2)a ^ ((BeltMask2)y & sign));  // signbit(y) ? -a : a
+  a = (V)((M)a ^ ((M)y & sign));  // signbit(y) ? -a : a
   // atan2_fast's libm lanes: s = |x| + |y| is > 0 and finite exactly when it computes.
-  const BeltLanes2 s = ax + ay;
-  const BeltMask2 ok = (s > 0.0) & (s < std::numeric_limits<double>::infinity());
-  if (!(ok[0] && ok[1])) [[unlikely]] {
-    for (int i = 0; i < 2; ++i) a[i] = atan2_fast(y[i], x[i]);
+  const V s = ax + ay;
+  const M ok = (s > 0.0) & (s < std::numeric_limits<double>::infinity());
+  constexpr int kLanes = static_cast<int>(sizeof(V) / sizeof(double));
+  if (!all_lanes(ok)) [[unlikely]] {
+    for (int i = 0; i < kLanes; ++i) a[i] = atan2_fast(y[i], x[i]);
   }
   return a;
+}
+[[gnu::always_inline]] inline BeltLanes2 atan2_fast2(BeltLanes2 y, BeltLanes2 x) {
+  return atan2_lanes_impl<BeltLanes2, BeltMask2>(y, x);
 }
 
 // std::round (halves away from zero) without the libm call, for the small quotients below; the
@@ -443,88 +482,214 @@ BeltPath wrap_planar(const BeltEllipsoid& e, const RestraintBodyMotion& body, co
   return out;
 }
 
-// Two wraps over one ellipsoid and one body motion at once (wrap_belt_pair: the lap halves, which
-// both wrap the pelvis), lane k for strand k: wrap_planar's operations in wrap_planar's order on
-// two-lane vectors (one SSE2 instruction where the scalar code takes two), so each lane's numbers
-// are wrap_planar's bit for bit; the shared frame (the ellipsoid's centre, S^-1) is found once.
+// Several wraps at once (wrap_belts: the lap halves and the shoulder strap(s) of one evaluation,
+// each over its own ellipsoid and body motion; wrap_belt_pair), lane k for strand k: wrap_planar's
+// operations in wrap_planar's order on 2- or 4-lane vectors (one SSE2 or AVX instruction where the
+// scalar code takes two or four), so each lane's numbers are wrap_planar's bit for bit.
 // Branches become per-lane selects; a lane that would leave wrap_planar early (a straight strand)
-// sends both strands through wrap_planar. No FMA can enter (the build has no -mfma; and the
-// source states every product and sum as wrap_planar does).
+// is redone by wrap_planar alone. No FMA can enter (the build has no -mfma; and the source states
+// every product and sum as wrap_planar does).
+template <class V>
+struct LaneMask;
+template <>
+struct LaneMask<BeltLanes2> {
+  using type = BeltMask2;
+};
+template <>
+struct LaneMask<BeltLanes4> {
+  using type = BeltMask4;
+};
+template <class V>
+using MaskOf = typename LaneMask<V>::type;
+template <class V>
+inline constexpr int kLaneCount = static_cast<int>(sizeof(V) / sizeof(double));
+template <class V>
+[[gnu::always_inline]] inline V atan2_lanes(V y, V x) {
+  return atan2_lanes_impl<V, MaskOf<V>>(y, x);
+}
+
+template <class V>
 struct Lanes3 {
-  BeltLanes2 x, y, z;
+  V x, y, z;
+};
+// A rotation matrix lane by lane: r[i][j] is R(i, j).
+template <class V>
+struct LaneRotation {
+  V r[3][3];
 };
 
-[[gnu::always_inline]] inline BeltLanes2 sqrt2(BeltLanes2 v) {
+[[gnu::always_inline]] inline BeltLanes2 sqrt_lanes(BeltLanes2 v) {
 #if defined(__SSE2__)
   return (BeltLanes2)_mm_sqrt_pd((__m128d)v);  // correctly rounded, as std::sqrt
 #else
   return BeltLanes2{std::sqrt(v[0]), std::sqrt(v[1])};
 #endif
 }
-[[gnu::always_inline]] inline BeltLanes2 select2(BeltMask2 m, BeltLanes2 a, BeltLanes2 b) { return m ? a : b; }
-[[gnu::always_inline]] inline Lanes3 select3(BeltMask2 m, const Lanes3& a, const Lanes3& b) {
+[[gnu::always_inline]] inline BeltLanes4 sqrt_lanes(BeltLanes4 v) {
+#if defined(__AVX__)
+  return (BeltLanes4)_mm256_sqrt_pd((__m256d)v);  // correctly rounded, as std::sqrt
+#else
+  const BeltLanes2 lo = sqrt_lanes(BeltLanes2{v[0], v[1]}), hi = sqrt_lanes(BeltLanes2{v[2], v[3]});
+  return BeltLanes4{lo[0], lo[1], hi[0], hi[1]};
+#endif
+}
+template <class V>
+[[gnu::always_inline]] inline V select_lanes(MaskOf<V> m, V a, V b) {
+  return m ? a : b;
+}
+template <class V>
+[[gnu::always_inline]] inline Lanes3<V> select3(MaskOf<V> m, const Lanes3<V>& a, const Lanes3<V>& b) {
   return {m ? a.x : b.x, m ? a.y : b.y, m ? a.z : b.z};
 }
-[[gnu::always_inline]] inline Lanes3 lanes3(const Vec3& a, const Vec3& b) {
-  return {BeltLanes2{a.x(), b.x()}, BeltLanes2{a.y(), b.y()}, BeltLanes2{a.z(), b.z()}};
+template <class V>
+[[gnu::always_inline]] inline Vec3 lane_of(const Lanes3<V>& v, int k) {
+  return Vec3(v.x[k], v.y[k], v.z[k]);
 }
-[[gnu::always_inline]] inline Vec3 lane_of(const Lanes3& v, int k) { return Vec3(v.x[k], v.y[k], v.z[k]); }
-[[gnu::always_inline]] inline Lanes3 sub3(const Lanes3& a, const Lanes3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-[[gnu::always_inline]] inline Lanes3 sub3(const Lanes3& a, const Vec3& b) {
-  return {a.x - b.x(), a.y - b.y(), a.z - b.z()};
+template <class V>
+[[gnu::always_inline]] inline Lanes3<V> sub3(const Lanes3<V>& a, const Lanes3<V>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
-[[gnu::always_inline]] inline Lanes3 add3(const Lanes3& a, const Lanes3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-[[gnu::always_inline]] inline Lanes3 add3(const Vec3& a, const Lanes3& b) {
-  return {a.x() + b.x, a.y() + b.y, a.z() + b.z};
+template <class V>
+[[gnu::always_inline]] inline Lanes3<V> add3(const Lanes3<V>& a, const Lanes3<V>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
-[[gnu::always_inline]] inline Lanes3 neg3(const Lanes3& a) { return {-a.x, -a.y, -a.z}; }
+template <class V>
+[[gnu::always_inline]] inline Lanes3<V> neg3(const Lanes3<V>& a) {
+  return {-a.x, -a.y, -a.z};
+}
 // x s (Eigen's v * s and s * v: coefficient times scalar).
-[[gnu::always_inline]] inline Lanes3 scale3(const Lanes3& a, BeltLanes2 s) { return {a.x * s, a.y * s, a.z * s}; }
-[[gnu::always_inline]] inline Lanes3 div3(const Lanes3& a, BeltLanes2 s) { return {a.x / s, a.y / s, a.z / s}; }
-[[gnu::always_inline]] inline Lanes3 cwise3(const Lanes3& a, const Vec3& b) {
-  return {a.x * b.x(), a.y * b.y(), a.z * b.z()};
+template <class V>
+[[gnu::always_inline]] inline Lanes3<V> scale3(const Lanes3<V>& a, V s) {
+  return {a.x * s, a.y * s, a.z * s};
 }
-[[gnu::always_inline]] inline BeltLanes2 dot3(const Lanes3& a, const Lanes3& b) {
+template <class V>
+[[gnu::always_inline]] inline Lanes3<V> div3(const Lanes3<V>& a, V s) {
+  return {a.x / s, a.y / s, a.z / s};
+}
+template <class V>
+[[gnu::always_inline]] inline Lanes3<V> cwise3(const Lanes3<V>& a, const Lanes3<V>& b) {
+  return {a.x * b.x, a.y * b.y, a.z * b.z};
+}
+template <class V>
+[[gnu::always_inline]] inline V dot3(const Lanes3<V>& a, const Lanes3<V>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 // Eigen's cross (Geometry/OrthoMethods.h), coefficient by coefficient.
-[[gnu::always_inline]] inline Lanes3 cross3(const Lanes3& a, const Lanes3& b) {
+template <class V>
+[[gnu::always_inline]] inline Lanes3<V> cross3(const Lanes3<V>& a, const Lanes3<V>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-[[gnu::always_inline]] inline Lanes3 rotate_to_body(const Mat3& r, const Lanes3& x) {
-  return {r(0, 0) * x.x + r(1, 0) * x.y + r(2, 0) * x.z, r(0, 1) * x.x + r(1, 1) * x.y + r(2, 1) * x.z,
-          r(0, 2) * x.x + r(1, 2) * x.y + r(2, 2) * x.z};
+template <class V>
+[[gnu::always_inline]] inline Lanes3<V> rotate_to_body(const LaneRotation<V>& m, const Lanes3<V>& x) {
+  const auto& r = m.r;
+  return {r[0][0] * x.x + r[1][0] * x.y + r[2][0] * x.z, r[0][1] * x.x + r[1][1] * x.y + r[2][1] * x.z,
+          r[0][2] * x.x + r[1][2] * x.y + r[2][2] * x.z};
 }
-[[gnu::always_inline]] inline Lanes3 rotate_to_world(const Mat3& r, const Lanes3& x) {
-  return {r(0, 0) * x.x + r(0, 1) * x.y + r(0, 2) * x.z, r(1, 0) * x.x + r(1, 1) * x.y + r(1, 2) * x.z,
-          r(2, 0) * x.x + r(2, 1) * x.y + r(2, 2) * x.z};
+template <class V>
+[[gnu::always_inline]] inline Lanes3<V> rotate_to_world(const LaneRotation<V>& m, const Lanes3<V>& x) {
+  const auto& r = m.r;
+  return {r[0][0] * x.x + r[0][1] * x.y + r[0][2] * x.z, r[1][0] * x.x + r[1][1] * x.y + r[1][2] * x.z,
+          r[2][0] * x.x + r[2][1] * x.y + r[2][2] * x.z};
 }
-[[gnu::always_inline]] inline Lanes3 combine(BeltLanes2 alpha, const Lanes3& x, BeltLanes2 beta, const Lanes3& y) {
+template <class V>
+[[gnu::always_inline]] inline Lanes3<V> combine(V alpha, const Lanes3<V>& x, V beta, const Lanes3<V>& y) {
   return {alpha * x.x + beta * y.x, alpha * x.y + beta * y.y, alpha * x.z + beta * y.z};
 }
 // arc_point: origin + rho (-c u + s v).
-[[gnu::always_inline]] inline Lanes3 arc_point(const Lanes3& origin, const Lanes3& u, const Lanes3& v, BeltLanes2 rho,
-                                               BeltLanes2 c, BeltLanes2 s) {
-  const BeltLanes2 a = -rho * c, b = rho * s;
+template <class V>
+[[gnu::always_inline]] inline Lanes3<V> arc_point(const Lanes3<V>& origin, const Lanes3<V>& u, const Lanes3<V>& v,
+                                                  V rho, V c, V s) {
+  const V a = -rho * c, b = rho * s;
   return {origin.x + (a * u.x + b * v.x), origin.y + (a * u.y + b * v.y), origin.z + (a * u.z + b * v.z)};
 }
-// tangent_angle in two lanes (its branches as selects).
-[[gnu::always_inline]] inline void tangent_angle(BeltLanes2 x, BeltLanes2 y, BeltLanes2 r, BeltLanes2 rho,
-                                                 BeltLanes2* c, BeltLanes2* s) {
-  const BeltLanes2 zero = {0.0, 0.0}, one = {1.0, 1.0};
-  const BeltMask2 pos = r > 0.0, out = r > rho;
-  const BeltLanes2 ir = select2(pos, 1.0 / r, zero);
-  const BeltLanes2 ca = select2(pos, x * ir, one), sa = select2(pos, y * ir, zero);
-  const BeltLanes2 cg = select2(out, rho * ir, one);
-  const BeltLanes2 sg = select2(out, sqrt2((r - rho) * (r + rho)) * ir, zero);
+// tangent_angle lane by lane (its branches as selects).
+template <class V>
+[[gnu::always_inline]] inline void tangent_angle(V x, V y, V r, V rho, V* c, V* s) {
+  using M = MaskOf<V>;
+  const V zero = V{}, one = V{} + 1.0;
+  const M pos = r > 0.0, out = r > rho;
+  const V ir = select_lanes<V>(pos, 1.0 / r, zero);
+  const V ca = select_lanes<V>(pos, x * ir, one), sa = select_lanes<V>(pos, y * ir, zero);
+  const V cg = select_lanes<V>(out, rho * ir, one);
+  const V sg = select_lanes<V>(out, sqrt_lanes((r - rho) * (r + rho)) * ir, zero);
   *c = ca * cg - sa * sg;
   *s = sa * cg + ca * sg;
 }
-// tangent_angle_value in two lanes.
-[[gnu::always_inline]] inline BeltLanes2 tangent_angle_value(BeltLanes2 y, BeltLanes2 angle) {
-  const BeltMask2 sign = {static_cast<long long>(0x8000000000000000ULL), static_cast<long long>(0x8000000000000000ULL)};
-  const BeltMask2 y_nonneg = ((BeltMask2)y & sign) == 0;
-  return select2(y_nonneg & (angle < 0.0), angle + 2.0 * kPi, angle);
+template <class V>
+[[gnu::always_inline]] inline MaskOf<V> sign_bits() {
+  return MaskOf<V>{} | static_cast<long long>(0x8000000000000000ULL);
+}
+// tangent_angle_value lane by lane.
+template <class V>
+[[gnu::always_inline]] inline V tangent_angle_value(V y, V angle) {
+  using M = MaskOf<V>;
+  const M y_nonneg = ((M)y & sign_bits<V>()) == 0;
+  return select_lanes<V>(y_nonneg & (angle < 0.0), angle + 2.0 * kPi, angle);
+}
+
+// x rounded toward zero lane by lane (static_cast<double>(static_cast<long long>(x)) for |x| < 1e9).
+[[gnu::always_inline]] inline BeltLanes2 trunc_lanes(BeltLanes2 x) {
+#if defined(__SSE4_1__)
+  return (BeltLanes2)_mm_round_pd((__m128d)x, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+#else
+  for (int k = 0; k < 2; ++k) x[k] = std::abs(x[k]) < 1e9 ? static_cast<double>(static_cast<long long>(x[k])) : x[k];
+  return x;
+#endif
+}
+[[gnu::always_inline]] inline BeltLanes4 trunc_lanes(BeltLanes4 x) {
+#if defined(__AVX__)
+  return (BeltLanes4)_mm256_round_pd((__m256d)x, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+#else
+  const BeltLanes2 lo = trunc_lanes(BeltLanes2{x[0], x[1]}), hi = trunc_lanes(BeltLanes2{x[2], x[3]});
+  return BeltLanes4{lo[0], lo[1], hi[0], hi[1]};
+#endif
+}
+
+// application_parameter_from lane by lane, its branches as selects (the same operations, so each
+// lane's parameter, cosine and sine are application_parameter_from's bit for bit); a wanted lane
+// where it takes a rare branch (no in-plane load: libm cos and sin; a parameter beyond 1e9
+// turns, or NaN: libm round) is redone by it.
+template <class V>
+[[gnu::always_inline]] inline void application_parameter_lanes(V psi_p, V psi_q, V cos_p, V sin_p, V cos_q, V sin_q,
+                                                               V fu, V fv, V psi0, MaskOf<V> wanted, V* out_psi,
+                                                               V* out_c, V* out_s) {
+  using M = MaskOf<V>;
+  const V n = sqrt_lanes(fu * fu + fv * fv);
+  const V in = 1.0 / n;
+  V c = fu * in, s = -fv * in;
+  // The root where the belt pushes into the body.
+  const M flip = (-c * fu + s * fv) > 0.0;
+  V psi = select_lanes<V>(flip, psi0 + kPi, psi0);
+  c = select_lanes<V>(flip, -c, c);
+  s = select_lanes<V>(flip, -s, s);
+  // round_half_away((psi - mid) / 2 pi): the truncation (+ 0.0: the cast's +0 for -1 < x <= -0),
+  // then the half away from zero.
+  const V mid = 0.5 * (psi_p + psi_q);
+  const V x = (psi - mid) * (0.5 / kPi);
+  const M fast = (n > 0.0) & ((V)((M)x & ~sign_bits<V>()) < 1e9);
+  V k = trunc_lanes(x) + 0.0;
+  const V f = x - k;
+  k = select_lanes<V>(f >= 0.5, k + 1.0, select_lanes<V>(f <= -0.5, k - 1.0, k));
+  psi -= 2.0 * kPi * k;
+  // Clamped into the arc (with the ends' cos and sin).
+  const M below = psi < psi_p, above = psi_q < psi;
+  *out_psi = select_lanes<V>(below, psi_p, select_lanes<V>(above, psi_q, psi));
+  *out_c = select_lanes<V>(below, cos_p, select_lanes<V>(above, cos_q, c));
+  *out_s = select_lanes<V>(below, sin_p, select_lanes<V>(above, sin_q, s));
+  const int redo = lane_bits(wanted & ~fast);
+  if (redo != 0) [[unlikely]] {
+    struct ArcEnds {
+      double psi_p, psi_q, cos_p, sin_p, cos_q, sin_q;
+    };
+    for (int j = 0; j < kLaneCount<V>; ++j) {
+      if (((redo >> j) & 1) == 0) continue;
+      const BeltArcParameter a = application_parameter_from(
+          ArcEnds{psi_p[j], psi_q[j], cos_p[j], sin_p[j], cos_q[j], sin_q[j]}, fu[j], fv[j], psi0[j]);
+      (*out_psi)[j] = a.psi;
+      (*out_c)[j] = a.c;
+      (*out_s)[j] = a.s;
+    }
+  }
 }
 
 // What arc_lengths reads of one strand's wrapped path.
@@ -533,98 +698,112 @@ struct ArcView {
   double rho, psi_p, psi_q, cos_p, sin_p, cos_q, sin_q;
 };
 
-std::array<BeltPath, 2> wrap_belt_pair_impl(const BeltEllipsoid& e, const RestraintBodyMotion& body,
-                                            const BeltStrandEnds& s0, const BeltStrandEnds& s1) {
-  const Lanes3 p2 = lanes3(*s0.p, *s1.p), q2 = lanes3(*s0.q, *s1.q);
-  const Lanes3 side = sub3(lanes3(*s0.c, *s1.c), p2);  // wrap_belt's side c - p
-  const Lanes3 pq = sub3(q2, p2);
-  const BeltLanes2 lpq = sqrt2(dot3(pq, pq));
-  BeltMask2 ok = lpq > 0.0;
-  // The frame, as in wrap_planar (once for both).
-  const Mat3& r = body.rotation;
-  const Vec3 center = body.position + rotate_to_world(r, e.center);
-  const Vec3& a = e.semi_axes;
-  const Vec3 ia = a.cwiseInverse();
-  Lanes3 ps = cwise3(rotate_to_body(r, sub3(p2, center)), ia);
-  Lanes3 qs = cwise3(rotate_to_body(r, sub3(q2, center)), ia);
+// wrap_planar(*s.e, *s.body, *s.p, *s.q, *s.c - *s.p, true, s.application_geometry) for the
+// strands of the first `count` lanes (at least one), in one pass of V's lanes; lanes from count
+// on repeat the last strand and are returned as default BeltPaths.
+template <class V, std::size_t... K>
+std::array<BeltPath, sizeof...(K)> wrap_lanes(const std::array<BeltStrand, sizeof...(K)>& strands, int count,
+                                             std::index_sequence<K...>) {
+  using M = MaskOf<V>;
+  constexpr int kN = kLaneCount<V>;
+  static_assert(kN == static_cast<int>(sizeof...(K)));
+  const int last = std::clamp(count, 1, kN) - 1;
+  const auto strand = [&](int k) -> const BeltStrand& { return strands[static_cast<std::size_t>(std::min(k, last))]; };
+  const auto gather = [&](auto value) { return V{value(strand(static_cast<int>(K)))...}; };
+  const auto gather3 = [&](auto vec) {
+    return Lanes3<V>{gather([&](const BeltStrand& s) { return vec(s).x(); }),
+                     gather([&](const BeltStrand& s) { return vec(s).y(); }),
+                     gather([&](const BeltStrand& s) { return vec(s).z(); })};
+  };
+  const Lanes3<V> p2 = gather3([](const BeltStrand& s) -> const Vec3& { return *s.p; });
+  const Lanes3<V> q2 = gather3([](const BeltStrand& s) -> const Vec3& { return *s.q; });
+  const Lanes3<V> side = sub3(gather3([](const BeltStrand& s) -> const Vec3& { return *s.c; }), p2);  // c - p
+  const Lanes3<V> pq = sub3(q2, p2);
+  const V lpq = sqrt_lanes(dot3(pq, pq));
+  M ok = lpq > 0.0;
+  // The frame, as in wrap_planar, lane by lane.
+  LaneRotation<V> r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.r[i][j] = gather([&](const BeltStrand& s) { return s.body->rotation(i, j); });
+  const Lanes3<V> center = add3(gather3([](const BeltStrand& s) -> const Vec3& { return s.body->position; }),
+                                rotate_to_world(r, gather3([](const BeltStrand& s) -> const Vec3& { return s.e->center; })));
+  const Lanes3<V> a = gather3([](const BeltStrand& s) -> const Vec3& { return s.e->semi_axes; });
+  const Lanes3<V> ia = {1.0 / a.x, 1.0 / a.y, 1.0 / a.z};  // Eigen's cwiseInverse
+  Lanes3<V> ps = cwise3(rotate_to_body(r, sub3(p2, center)), ia);
+  Lanes3<V> qs = cwise3(rotate_to_body(r, sub3(q2, center)), ia);
   {
     // only_if_line_cuts; std::clamp(t, 0, 1) as selects (NaN passes through, as there).
-    const Lanes3 d = sub3(qs, ps);
-    const BeltLanes2 t0 = -dot3(ps, d) / dot3(d, d);
-    const BeltLanes2 t1 = select2(t0 < 0.0, BeltLanes2{0.0, 0.0}, t0);
-    const BeltLanes2 t = select2(1.0 < t1, BeltLanes2{1.0, 1.0}, t1);
-    const Lanes3 closest = add3(ps, scale3(d, t));
+    const Lanes3<V> d = sub3(qs, ps);
+    const V t0 = -dot3(ps, d) / dot3(d, d);
+    const V t1 = select_lanes<V>(t0 < 0.0, V{}, t0);
+    const V t = select_lanes<V>(1.0 < t1, V{} + 1.0, t1);
+    const Lanes3<V> closest = add3(ps, scale3(d, t));
     ok &= dot3(closest, closest) < 1.0;
   }
-  const BeltLanes2 nps2 = dot3(ps, ps), nqs2 = dot3(qs, qs);
-  ps = select3((nps2 < 1.0) & (nps2 > 0.0), div3(ps, sqrt2(nps2)), ps);
-  qs = select3((nqs2 < 1.0) & (nqs2 > 0.0), div3(qs, sqrt2(nqs2)), qs);
-  const Lanes3 sides = cwise3(rotate_to_body(r, side), ia);
-  Lanes3 ea = sub3(qs, ps);
-  ea = scale3(ea, 1.0 / sqrt2(dot3(ea, ea)));
-  Lanes3 ev = sub3(sides, scale3(ea, dot3(sides, ea)));
-  const BeltLanes2 evn = sqrt2(dot3(ev, ev));
+  // An end inside the body is taken onto the surface (as in wrap_planar). Rare (a buckle or plate
+  // edge a hair inside the pelvis): the square root and three divisions only when a lane needs them.
+  const V nps2 = dot3(ps, ps), nqs2 = dot3(qs, qs);
+  const M inside_p = (nps2 < 1.0) & (nps2 > 0.0), inside_q = (nqs2 < 1.0) & (nqs2 > 0.0);
+  if (any_lane(inside_p)) ps = select3<V>(inside_p, div3(ps, sqrt_lanes(nps2)), ps);
+  if (any_lane(inside_q)) qs = select3<V>(inside_q, div3(qs, sqrt_lanes(nqs2)), qs);
+  const Lanes3<V> sides = cwise3(rotate_to_body(r, side), ia);
+  Lanes3<V> ea = sub3(qs, ps);
+  ea = scale3(ea, 1.0 / sqrt_lanes(dot3(ea, ea)));
+  Lanes3<V> ev = sub3(sides, scale3(ea, dot3(sides, ea)));
+  const V evn = sqrt_lanes(dot3(ev, ev));
   ok &= evn > 1e-12;
   ev = scale3(ev, 1.0 / evn);
-  const Lanes3 n = cross3(ea, ev);
-  const BeltLanes2 h = dot3(n, ps);
-  const BeltMask2 sign = {static_cast<long long>(0x8000000000000000ULL), static_cast<long long>(0x8000000000000000ULL)};
-  ok &= ~((BeltLanes2)((BeltMask2)h & ~sign) >= 1.0);  // the plane misses the ellipsoid
-  const BeltLanes2 rho = sqrt2(1.0 - h * h);
-  const Lanes3 m = scale3(n, h);
-  const Lanes3 pm = sub3(ps, m), qm = sub3(qs, m);
-  const BeltLanes2 up = dot3(pm, ea), vp = dot3(pm, ev);
-  const BeltLanes2 uq = dot3(qm, ea), vq = dot3(qm, ev);
-  const BeltLanes2 rp = sqrt2(up * up + vp * vp), rq = sqrt2(uq * uq + vq * vq);
-  BeltLanes2 cp, sp, cw, sw;
+  const Lanes3<V> n = cross3(ea, ev);
+  const V h = dot3(n, ps);
+  ok &= ~((V)((M)h & ~sign_bits<V>()) >= 1.0);  // the plane misses the ellipsoid
+  const V rho = sqrt_lanes(1.0 - h * h);
+  const Lanes3<V> m = scale3(n, h);
+  const Lanes3<V> pm = sub3(ps, m), qm = sub3(qs, m);
+  const V up = dot3(pm, ea), vp = dot3(pm, ev);
+  const V uq = dot3(qm, ea), vq = dot3(qm, ev);
+  const V rp = sqrt_lanes(up * up + vp * vp), rq = sqrt_lanes(uq * uq + vq * vq);
+  V cp, sp, cw, sw;
   tangent_angle(-up, vp, rp, rho, &cp, &sp);
   tangent_angle(uq, vq, rq, rho, &cw, &sw);
-  const BeltLanes2 psi_p = tangent_angle_value(vp, atan2_fast2(sp, cp));
-  const BeltLanes2 psi_q = kPi - tangent_angle_value(vq, atan2_fast2(sw, cw));
+  const V psi_p = tangent_angle_value(vp, atan2_lanes(sp, cp));
+  const V psi_q = kPi - tangent_angle_value(vq, atan2_lanes(sw, cw));
   ok &= psi_q > psi_p;
-  if (!(ok[0] && ok[1])) [[unlikely]] {
-    // A straight strand (or both): wrap_planar's own early returns.
-    return {wrap_planar(e, body, *s0.p, *s0.q, *s0.c - *s0.p, true, s0.application_geometry),
-            wrap_planar(e, body, *s1.p, *s1.q, *s1.c - *s1.p, true, s1.application_geometry)};
-  }
-  const BeltLanes2 cq = -cw, sq = sw;  // cos and sin of pi - w
-  const Lanes3 origin = add3(center, rotate_to_world(r, cwise3(m, a)));
-  const Lanes3 u = rotate_to_world(r, cwise3(ea, a));
-  const Lanes3 v = rotate_to_world(r, cwise3(ev, a));
-  const Lanes3 lift_p = arc_point(origin, u, v, rho, cp, sp);
-  const Lanes3 lift_q = arc_point(origin, u, v, rho, cq, sq);
-  const Lanes3 tp = combine(sp, u, cp, v);
-  const Lanes3 tq = combine(sq, u, cq, v);
-  const Lanes3 dir_p = scale3(tp, -1.0 / sqrt2(dot3(tp, tp)));
-  const Lanes3 dir_q = scale3(tq, 1.0 / sqrt2(dot3(tq, tq)));
-  const Lanes3 lp = sub3(p2, lift_p), lq = sub3(q2, lift_q);
-  const BeltLanes2 straight_p = sqrt2(dot3(lp, lp)), straight_q = sqrt2(dot3(lq, lq));
-  const Lanes3 t1 = neg3(dir_p);
-  const Lanes3 t1xq = cross3(t1, dir_q);
-  const Lanes3 f = add3(dir_p, dir_q);
-  const BeltLanes2 fu = dot3(f, u), fv = dot3(f, v);
-  const BeltLanes2 turn = atan2_fast2(sqrt2(dot3(t1xq, t1xq)), dot3(t1, dir_q));
-  const BeltLanes2 psi_app = atan2_fast2(-fv, fu);
-  const BeltLanes2 wrap_angle = select2((psi_q - psi_p) > kPi, 2.0 * kPi - turn, turn);
-  // The equal-tension application parameter (branchy: lane by lane), then its point and normal
-  // for both (a lane that does not want them gets wrap_planar's defaults).
-  struct ArcEnds {
-    double psi_p, psi_q, cos_p, sin_p, cos_q, sin_q;
-  };
-  const BeltArcParameter ap0 =
-      application_parameter_from(ArcEnds{psi_p[0], psi_q[0], cp[0], sp[0], cq[0], sq[0]}, fu[0], fv[0], psi_app[0]);
-  const BeltArcParameter ap1 =
-      application_parameter_from(ArcEnds{psi_p[1], psi_q[1], cp[1], sp[1], cq[1], sq[1]}, fu[1], fv[1], psi_app[1]);
-  const BeltLanes2 ac = {ap0.c, ap1.c}, as = {ap0.s, ap1.s};
-  const Lanes3 x = arc_point(origin, u, v, rho, ac, as);
-  const Lanes3 xs = add3(m, combine(-rho * ac, ea, rho * as, ev));
-  const Lanes3 g = rotate_to_world(r, cwise3(xs, ia));
-  const Lanes3 normal = scale3(g, 1.0 / sqrt2(dot3(g, g)));
+  const int wraps = lane_bits(ok);  // bit k: lane k wraps
+  const V cq = -cw, sq = sw;  // cos and sin of pi - w
+  const Lanes3<V> origin = add3(center, rotate_to_world(r, cwise3(m, a)));
+  const Lanes3<V> u = rotate_to_world(r, cwise3(ea, a));
+  const Lanes3<V> v = rotate_to_world(r, cwise3(ev, a));
+  const Lanes3<V> lift_p = arc_point(origin, u, v, rho, cp, sp);
+  const Lanes3<V> lift_q = arc_point(origin, u, v, rho, cq, sq);
+  const Lanes3<V> tp = combine(sp, u, cp, v);
+  const Lanes3<V> tq = combine(sq, u, cq, v);
+  const Lanes3<V> dir_p = scale3(tp, -1.0 / sqrt_lanes(dot3(tp, tp)));
+  const Lanes3<V> dir_q = scale3(tq, 1.0 / sqrt_lanes(dot3(tq, tq)));
+  const Lanes3<V> lp = sub3(p2, lift_p), lq = sub3(q2, lift_q);
+  const V straight_p = sqrt_lanes(dot3(lp, lp)), straight_q = sqrt_lanes(dot3(lq, lq));
+  const Lanes3<V> t1 = neg3(dir_p);
+  const Lanes3<V> t1xq = cross3(t1, dir_q);
+  const Lanes3<V> f = add3(dir_p, dir_q);
+  const V fu = dot3(f, u), fv = dot3(f, v);
+  const V turn = atan2_lanes(sqrt_lanes(dot3(t1xq, t1xq)), dot3(t1, dir_q));
+  const V psi_app = atan2_lanes(-fv, fu);
+  const V wrap_angle = select_lanes<V>((psi_q - psi_p) > kPi, 2.0 * kPi - turn, turn);
+  // The equal-tension application parameter (its branches as selects; a lane that does not wrap
+  // gets numbers nobody reads), then its point and normal for all (a lane that does not want them
+  // gets wrap_planar's defaults).
+  V ap_psi, ac, as;
+  application_parameter_lanes<V>(psi_p, psi_q, cp, sp, cq, sq, fu, fv, psi_app, ok, &ap_psi, &ac, &as);
+  const Lanes3<V> x = arc_point(origin, u, v, rho, ac, as);
+  const Lanes3<V> xs = add3(m, combine(-rho * ac, ea, rho * as, ev));
+  const Lanes3<V> g = rotate_to_world(r, cwise3(xs, ia));
+  const Lanes3<V> normal = scale3(g, 1.0 / sqrt_lanes(dot3(g, g)));
   // Each strand's path built in place (designated initialisers, every field once: no cleared
   // BeltPath to overwrite), its arc lengths first from the lanes.
-  const auto make = [&](int k, const BeltArcParameter& ap, const BeltStrandEnds& sk) {
+  const auto make = [&](int k) {
+    const BeltStrand& sk = strand(k);
     const ArcView arc{lane_of(u, k), lane_of(v, k), rho[k], psi_p[k], psi_q[k], cp[k], sp[k], cq[k], sq[k]};
     double arc_p = 0.0, arc_q = 0.0;
+    const BeltArcParameter ap{ap_psi[k], ac[k], as[k]};
     arc_lengths(arc, ap, &arc_p, &arc_q);
     const double length_p = straight_p[k] + arc_p;
     return BeltPath{.wrapped = true,
@@ -656,7 +835,15 @@ std::array<BeltPath, 2> wrap_belt_pair_impl(const BeltEllipsoid& e, const Restra
                     .cos_application = ap.c,
                     .sin_application = ap.s};
   };
-  return {make(0, ap0, s0), make(1, ap1, s1)};
+  // A lane that does not wrap: wrap_planar's own early returns (a straight strand).
+  const auto path = [&](int k) {
+    if (k >= count) return BeltPath{};
+    if ((wraps >> k) & 1) [[likely]]
+      return make(k);
+    const BeltStrand& sk = strand(k);
+    return wrap_planar(*sk.e, *sk.body, *sk.p, *sk.q, *sk.c - *sk.p, true, sk.application_geometry);
+  };
+  return {path(static_cast<int>(K))...};
 }
 
 // belt_application_direction and belt_arc_normal, inlined into their public forms and into
@@ -798,7 +985,34 @@ BeltPath wrap_belt_toward(const BeltEllipsoid& e, const RestraintBodyMotion& bod
 
 std::array<BeltPath, 2> wrap_belt_pair(const BeltEllipsoid& e, const RestraintBodyMotion& body,
                                        const BeltStrandEnds& s0, const BeltStrandEnds& s1) {
-  return wrap_belt_pair_impl(e, body, s0, s1);
+  const std::array<BeltStrand, 2> strands = {BeltStrand{&e, &body, s0.p, s0.q, s0.c, s0.application_geometry},
+                                             BeltStrand{&e, &body, s1.p, s1.q, s1.c, s1.application_geometry}};
+  return wrap_lanes<BeltLanes2>(strands, 2, std::make_index_sequence<2>{});
+}
+
+std::array<BeltArcParameter, 4> belt_application4(const std::array<const BeltPath*, 4>& paths,
+                                                  const std::array<Vec3, 4>& forces) {
+  BeltLanes4 fu, fv, psi_p, psi_q, cp, sp, cq, sq;
+  for (int k = 0; k < 4; ++k) {
+    const BeltPath& path = *paths[k];
+    fu[k] = dot3(forces[k], path.u);
+    fv[k] = dot3(forces[k], path.v);
+    psi_p[k] = path.psi_p;
+    psi_q[k] = path.psi_q;
+    cp[k] = path.cos_p;
+    sp[k] = path.sin_p;
+    cq[k] = path.cos_q;
+    sq[k] = path.sin_q;
+  }
+  const BeltLanes4 psi = atan2_lanes(-fv, fu);  // as application_parameter
+  BeltLanes4 a, c, s;
+  application_parameter_lanes<BeltLanes4>(psi_p, psi_q, cp, sp, cq, sq, fu, fv, psi, BeltMask4{} == 0, &a, &c, &s);
+  return {BeltArcParameter{a[0], c[0], s[0]}, BeltArcParameter{a[1], c[1], s[1]}, BeltArcParameter{a[2], c[2], s[2]},
+          BeltArcParameter{a[3], c[3], s[3]}};
+}
+
+std::array<BeltPath, 4> wrap_belts(const std::array<BeltStrand, 4>& strands, int count) {
+  return wrap_lanes<BeltLanes4>(strands, count, std::make_index_sequence<4>{});
 }
 
 }  // namespace seatsim

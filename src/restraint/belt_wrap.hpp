@@ -95,6 +95,23 @@ struct BeltStrandEnds {
 std::array<BeltPath, 2> wrap_belt_pair(const BeltEllipsoid& e, const RestraintBodyMotion& body,
                                        const BeltStrandEnds& s0, const BeltStrandEnds& s1);
 
+// wrap_belt's arguments for a strand over its own ellipsoid and body motion (by address).
+struct BeltStrand {
+  const BeltEllipsoid* e;
+  const RestraintBodyMotion* body;
+  const Vec3* p;
+  const Vec3* q;
+  const Vec3* c;
+  bool application_geometry;
+};
+// wrap_belt of up to four strands, each over its own ellipsoid and body motion (the lap halves on
+// the pelvis and the shoulder strap(s) on the chest), in one four-lane pass (one AVX instruction
+// for four scalar ones): element k < count (1 <= count <= 4) is wrap_belt(*s_k.e, *s_k.body,
+// *s_k.p, *s_k.q, *s_k.c, s_k.application_geometry) bit for bit (belt_wrap_speed_test); elements
+// from count on are default BeltPaths. A strand that does not wrap is redone by wrap_belt alone.
+// No allocation.
+std::array<BeltPath, 4> wrap_belts(const std::array<BeltStrand, 4>& strands, int count);
+
 // Wraps in the plane containing P, Q and the direction `side` (world, need not be unit or
 // orthogonal to PQ) on the side `side` points to.
 BeltPath wrap_belt_toward(const BeltEllipsoid& e, const RestraintBodyMotion& body, const Vec3& p, const Vec3& q,

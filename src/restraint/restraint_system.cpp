@@ -300,14 +300,7 @@ SectionEnds section_ends(const BeltSectionModel& m, const BeltSectionState& s, c
       out.application_point = at.point;
       out.contact_normal = at.normal;
     }
-    // Across the belt on the surface: the plane normal's tangential part (turning the plane
-    // about PQ moves the belt this way).
-    const Vec3 np = path.u.cross(path.v);
-    const Vec3 across = np - np.dot(out.contact_normal) * out.contact_normal;
-    const double na = across.norm();
-    out.slide_direction = na > 0.0 ? Vec3(across / na) : Vec3::Zero();
   } else {
-    out.slide_direction = Vec3::Zero();
     out.body_force = Vec3::Zero();
     out.application_point = !path.wrapped ? contact : equal_tensions ? path.application_point : equal_tension_point();
     out.contact_normal = Vec3::Zero();
@@ -417,27 +410,22 @@ namespace {
                        std::array<BeltSectionForces, kBeltSectionCount>& sections, Mat3* jacobian, double* sum_t,
                        const std::array<Vec3, 2>* edges = nullptr) {
   const Vec3 vb = body_point_velocity(in.pelvis, b);
-  // The lap halves wrap the same body (the pelvis): both wraps in one two-lane pass
-  // (wrap_belt_pair, bit for bit the section-by-section wraps).
-  const BeltSectionModel& lap_l = m.sections[kLapLeftSection];
-  const BeltSectionModel& lap_r = m.sections[kLapRightSection];
-  const bool paired = section_active(m.configuration, kLapLeftSection) &&
-                      section_active(m.configuration, kLapRightSection) && lap_l.body == lap_r.body;
-  // Both built in place (initialised, not assigned: no cleared copies to overwrite).
-  const RestraintBodyMotion& lap_body = motion_of(in, lap_l.body);
-  const auto lap_end = [&](int k) {
-    const BeltSectionModel& sm = m.sections[k];
-    return section_ends(sm, s.sections[k], lap_body, in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor]);
-  };
-  const std::array<SectionEnds, 2> lap_ends =
-      paired ? std::array<SectionEnds, 2>{lap_end(0), lap_end(1)} : std::array<SectionEnds, 2>{};
-  std::array<BeltPath, 2> lap_paths =
-      paired ? wrap_belt_pair(surface_of(m, lap_l.body), lap_body,
-                              BeltStrandEnds{&lap_ends[0].g, edges != nullptr ? &(*edges)[0] : &b,
-                                             &lap_ends[0].contact, lap_ends[0].equal_tensions},
-                              BeltStrandEnds{&lap_ends[1].g, edges != nullptr ? &(*edges)[1] : &b,
-                                             &lap_ends[1].contact, lap_ends[1].equal_tensions})
-             : std::array<BeltPath, 2>{};
+  // Every active section's wrap in one four-lane pass (wrap_belts, bit for bit the
+  // section-by-section wraps of compute_section_forces): lane[i] is section i's lane.
+  std::array<SectionEnds, kBeltSectionCount> ends;
+  std::array<BeltStrand, 4> strands{};
+  std::array<int, kBeltSectionCount> lane{};
+  int count = 0;
+  for (int i = 0; i < kBeltSectionCount; ++i) {
+    if (!section_active(m.configuration, i)) continue;
+    const BeltSectionModel& sm = m.sections[i];
+    const RestraintBodyMotion& body = motion_of(in, sm.body);
+    ends[i] = section_ends(sm, s.sections[i], body, in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor]);
+    const Vec3* q = edges != nullptr && i < kShoulderSection ? &(*edges)[i] : &b;
+    strands[count] = BeltStrand{&surface_of(m, sm.body), &body, &ends[i].g, q, &ends[i].contact, ends[i].equal_tensions};
+    lane[i] = count++;
+  }
+  std::array<BeltPath, 4> paths = wrap_belts(strands, count);
   Vec3 r = Vec3::Zero();
   Mat3 j = Mat3::Zero();
   double total = 0.0;
@@ -453,16 +441,10 @@ namespace {
     double k = 0.0, lq = 0.0;
     const bool linearise = jacobian != nullptr;  // the stiffness difference only when asked for
     const bool at_edge = edges != nullptr && i < kShoulderSection;
-    const Vec3& q = at_edge ? (*edges)[i] : b;
-    const Vec3 vq = at_edge ? body_point_velocity(in.pelvis, q) : vb;
-    if (paired && i < kShoulderSection)
-      section_forces_on_path(sm, s.sections[i], surface_of(m, sm.body), motion_of(in, sm.body),
-                             in.anchor_velocity[sm.anchor], vq, lap_ends[i], lap_paths[i], f,
-                             linearise ? &k : nullptr, &lq);
-    else
-      compute_section_forces(sm, s.sections[i], surface_of(m, sm.body), motion_of(in, sm.body),
-                             in.anchor_position[sm.anchor], in.anchor_velocity[sm.anchor], q, vq, f,
-                             linearise ? &k : nullptr, &lq);
+    const Vec3 vq = at_edge ? body_point_velocity(in.pelvis, (*edges)[i]) : vb;
+    section_forces_on_path(sm, s.sections[i], surface_of(m, sm.body), motion_of(in, sm.body),
+                           in.anchor_velocity[sm.anchor], vq, ends[i], paths[lane[i]], f, linearise ? &k : nullptr,
+                           &lq);
     r += f.buckle_force;
     total += f.tension_buckle;
     if (!linearise) continue;

@@ -172,7 +172,6 @@ struct BeltSectionForces {
   Vec3 lift_buckle = Vec3::Zero();        // world, toward the buckle
   Vec3 guide_force = Vec3::Zero();        // N, world: load on the body at the shoulder guide (guided only)
   Vec3 guide_point = Vec3::Zero();        // world, m
-  Vec3 slide_direction = Vec3::Zero();    // unit world surface tangent across the belt at the application point
 };
 
 struct RestraintForces {

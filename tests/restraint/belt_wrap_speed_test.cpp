@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include "restraint/belt_wrap.hpp"
+#include "restraint/belt_wrap_lanes.hpp"
 
 namespace seatsim {
 namespace belt_wrap_speed_test {
@@ -180,6 +181,95 @@ TEST(BeltWrapSpeed, PairedWrapIsTheScalarWrapStrandByStrand) {
   // Both branches of the pair (the two-lane pass and the fall-back) were exercised.
   EXPECT_GT(both_wrapped, 2000);
   EXPECT_GT(one_straight, 2000);
+}
+
+// wrap_belts (every section's wrap in one four-lane pass, each strand over its own ellipsoid and
+// body motion) against wrap_belt strand by strand: every field bit for bit, for 1-4 strands over
+// two bodies (the lap halves share one, as on the pelvis), ends far out, near and inside the body
+// (some strands straight), with and without application geometry; lanes from the count on are
+// default paths. Independent answer: the scalar wrap.
+TEST(BeltWrapSpeed, FourLaneWrapIsTheScalarWrapStrandByStrand) {
+  std::mt19937_64 g(37);
+  int wrapped = 0, straight = 0;
+  const BeltPath none;
+  for (int k = 0; k < 20000; ++k) {
+    const double spread = k % 4 == 0 ? 0.15 : k % 4 == 1 ? 0.3 : k % 4 == 2 ? 0.5 : 2.0;
+    std::array<RandomStrand, 4> st = {random_strand(g, spread), random_strand(g, spread), random_strand(g, spread),
+                                      random_strand(g, spread)};
+    if (k % 2 == 0) {  // lanes 0 and 1 on one body, lanes 2 and 3 on another
+      st[1].e = st[0].e;
+      st[1].body = st[0].body;
+      st[3].e = st[2].e;
+      st[3].body = st[2].body;
+    }
+    if (k % 5 == 0) st[1].q = st[2].q = st[0].q;  // a common buckle
+    const int count = 1 + k % 4;
+    std::array<BeltStrand, 4> strands{};
+    for (int i = 0; i < count; ++i)
+      strands[i] = BeltStrand{&st[i].e, &st[i].body, &st[i].p, &st[i].q, &st[i].c, (k + i) % 3 != 0};
+    const std::array<BeltPath, 4> lanes = wrap_belts(strands, count);
+    for (int i = 0; i < 4; ++i) {
+      const std::string what = "strand " + std::to_string(i) + " of " + std::to_string(k);
+      if (i >= count) {
+        expect_same_path(lanes[i], none, what + " (unused lane)");
+        continue;
+      }
+      const BeltPath scalar = wrap_belt(st[i].e, st[i].body, st[i].p, st[i].q, st[i].c, strands[i].application_geometry);
+      expect_same_path(lanes[i], scalar, what);
+      wrapped += scalar.wrapped;
+      straight += !scalar.wrapped;
+    }
+    if (::testing::Test::HasFailure()) break;
+  }
+  // Both the four-lane pass and the scalar redo of straight strands were exercised.
+  EXPECT_GT(wrapped, 5000);
+  EXPECT_GT(straight, 5000);
+}
+
+// belt_application4 (wrap_belts' application parameter, its branches as selects) against
+// belt_application lane by lane, bit for bit: random wrapped paths and loads (the equal-tension
+// resultant, random directions, a zero load: libm's cos and sin; a NaN load), and a path whose
+// parameters lie beyond 1e9 turns (libm's round). Independent answer: the scalar function.
+TEST(BeltWrapSpeed, FourLaneApplicationParameterIsTheScalarOneLaneByLane) {
+  std::mt19937_64 g(41);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<BeltPath> paths;
+  while (paths.size() < 4000) {
+    const RandomStrand st = random_strand(g, 0.3 + 0.2 * std::abs(u(g)));
+    const BeltPath path = wrap_belt(st.e, st.body, st.p, st.q, st.c);
+    if (path.wrapped) paths.push_back(path);
+  }
+  BeltPath far = paths[0];  // the same arc, its parameters shifted by ~1.6e9 turns
+  far.psi_p += 1e10;
+  far.psi_q += 1e10;
+  const auto same = [](const BeltArcParameter& a, const BeltArcParameter& b, const std::string& what) {
+    EXPECT_EQ(atan2_bits(a.psi), atan2_bits(b.psi)) << what << " psi " << a.psi << " vs " << b.psi;
+    EXPECT_EQ(atan2_bits(a.c), atan2_bits(b.c)) << what << " cos " << a.c << " vs " << b.c;
+    EXPECT_EQ(atan2_bits(a.s), atan2_bits(b.s)) << what << " sin " << a.s << " vs " << b.s;
+  };
+  int clamped = 0;
+  for (std::size_t k = 0; k + 4 <= paths.size(); k += 4) {
+    std::array<const BeltPath*, 4> lanes{};
+    std::array<Vec3, 4> forces;
+    for (int i = 0; i < 4; ++i) {
+      const BeltPath& path = paths[k + i];
+      lanes[i] = &path;
+      const int kind = static_cast<int>((k / 4 + i) % 5);
+      forces[i] = kind == 0 ? Vec3(-1000.0 * (path.dir_p + path.dir_q))
+                  : kind == 1 ? Vec3(Vec3::Zero())
+                  : kind == 2 ? Vec3(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0)
+                              : Vec3(1000.0 * Vec3(u(g), u(g), u(g)));
+    }
+    if (k % 16 == 0) lanes[3] = &far;
+    const std::array<BeltArcParameter, 4> four = belt_application4(lanes, forces);
+    for (int i = 0; i < 4; ++i) {
+      const BeltArcParameter one = belt_application(*lanes[i], forces[i]);
+      same(four[i], one, "lane " + std::to_string(i) + " of " + std::to_string(k));
+      clamped += one.psi == lanes[i]->psi_p || one.psi == lanes[i]->psi_q;
+    }
+    if (::testing::Test::HasFailure()) break;
+  }
+  EXPECT_GT(clamped, 200);  // the clamp to the arc's ends was exercised
 }
 
 TEST(BeltWrapSpeed, SmallAngleSinCosAgreeWithLibmOnTheArcRulesRange) {
