@@ -23,6 +23,7 @@
 #include <type_traits>
 
 #include "integrate/adams_moulton.hpp"
+#include "integrate/chebyshev_rkc.hpp"
 #include "integrate/counted_derivative.hpp"
 #include "integrate/dormand_prince.hpp"
 #include "integrate/integrator_settings.hpp"
@@ -228,6 +229,8 @@ IntegrationResult integrate(System& system, const IntegratorSettings& settings, 
       return detail::run<DormandPrinceStepper<System>>(system, settings, t0, y0, t_end, observer, y_end);
     case IntegrationMethod::runge_kutta4:
       return detail::run<RungeKutta4Stepper<System>>(system, settings, t0, y0, t_end, observer, y_end);
+    case IntegrationMethod::chebyshev_rkc:
+      return detail::run<ChebyshevRkcStepper<System>>(system, settings, t0, y0, t_end, observer, y_end);
   }
   return {};
 }

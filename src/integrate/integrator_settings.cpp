@@ -54,6 +54,7 @@ std::string_view to_string(IntegrationMethod method) {
     case IntegrationMethod::adams_moulton: return "adams_moulton";
     case IntegrationMethod::dormand_prince: return "dormand_prince";
     case IntegrationMethod::runge_kutta4: return "runge_kutta4";
+    case IntegrationMethod::chebyshev_rkc: return "chebyshev_rkc";
   }
   return "unknown";
 }

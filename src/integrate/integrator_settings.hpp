@@ -12,6 +12,7 @@ enum class IntegrationMethod {
   adams_moulton,   // variable-coefficient Adams-Bashforth-Moulton 4 (PECE), RK4 start (paper)
   dormand_prince,  // embedded Runge-Kutta 5(4), FSAL, PI control, 4th-order dense output
   runge_kutta4,    // classical RK4 alone (step doubling for error control); the ABM starter
+  chebyshev_rkc,   // Runge-Kutta-Chebyshev, 2nd order, s stages for stiff real modes (the settle)
 };
 
 // Source tag of the default step bounds and tolerances below, for the run's `assumptions`

@@ -107,6 +107,12 @@ Model compile_model(const Case& c) {
   m.rule = c.text("injury.rule");
   validate_model(c, m);
   m.assumptions.push_back({"run.instability_bounds", "", kInstabilityAssumption});
+  if (m.settle_time > 0.0)
+    m.assumptions.push_back({"run.settle_integrator", "chebyshev_rkc, tolerances x 300, h_max 20 ms",
+                             "numerical choice: the settle keeps only its end state (the equilibrium), so it is "
+                             "integrated with Runge-Kutta-Chebyshev at loose tolerances (Dormand-Prince at the crash's "
+                             "if it fails or exceeds Dormand-Prince's cost); the example cases' summary peaks move "
+                             "< 1 % against the Dormand-Prince settle (docs/integrators.md)"});
   m.trajectory = integrate_aircraft_motion(m.crash, m.sim.duration);
   return m;
 }

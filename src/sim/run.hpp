@@ -42,8 +42,13 @@ RunOutput run_simulation(const Model& model, const RunOptions& options = {});
 
 // The integrator settings of a run of m: the case's method, steps and tolerances, with the
 // absorber's and the belts' slide states counted (and their absolute tolerance) only where they
-// are states of this problem. run_simulation uses them for the settle and the crash.
+// are states of this problem. run_simulation uses them for the crash.
 IntegratorSettings integrator_settings(const Model& m);
+
+// The settle's (before t = 0): Runge-Kutta-Chebyshev with tolerances 300x the crash's and steps
+// up to 20 ms; only its end state, the equilibrium, is kept (run.cpp says why). run_simulation
+// falls back to integrator_settings(m) when RKC fails or needs more calls than Dormand-Prince would.
+IntegratorSettings settle_settings(const Model& m);
 
 // The seated initial position alone, as `seatsim show` prints it: the same procedure as a run
 // (settle under gravity, fit the belts), stopped one output interval after t = 0. Returns the

@@ -56,7 +56,7 @@ IntegratorSettings settings(IntegrationMethod m) {
 
 TEST(NoAllocation, StepLoopAllocatesNothingWithFixedSizeState) {
   for (auto m : {IntegrationMethod::adams_moulton, IntegrationMethod::dormand_prince,
-                 IntegrationMethod::runge_kutta4}) {
+                 IntegrationMethod::runge_kutta4, IntegrationMethod::chebyshev_rkc}) {
     KeplerOrbit system{0.5};
     AllocationWatch<KeplerOrbit::State> watch;
     const IntegrationResult r = integrate(system, settings(m), 0.0, system.exact(0.0), 10.0, watch);
@@ -70,7 +70,7 @@ TEST(NoAllocation, StepLoopAllocatesNothingWithFixedSizeState) {
 TEST(NoAllocation, StepLoopAllocatesNothingWithRunTimeSizedState) {
   if (!malloc_is_counted()) GTEST_SKIP() << "malloc not replaceable here; operator new still counted";
   for (auto m : {IntegrationMethod::adams_moulton, IntegrationMethod::dormand_prince,
-                 IntegrationMethod::runge_kutta4}) {
+                 IntegrationMethod::runge_kutta4, IntegrationMethod::chebyshev_rkc}) {
     DynamicOscillators system;
     AllocationWatch<Eigen::VectorXd> watch;
     watch.sample = Eigen::VectorXd::Zero(6);

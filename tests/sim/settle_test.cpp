@@ -3,6 +3,8 @@
 // horizontal pan and floor (frictionless vertical back) sum to the occupant's weight m g.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "io/case.hpp"
 #include "sim/compile_case.hpp"
 #include "sim/run.hpp"
@@ -66,6 +68,43 @@ TEST(InitialPosition, PitchedAircraftStartsWithTheOccupantInItsSeat) {
   ASSERT_EQ(tilted.status, RunStatus::completed) << tilted.failure;
   for (const char* c : {"pelvis_x_m", "pelvis_z_m", "head_x_m", "head_z_m"})
     EXPECT_NEAR(column_at(tilted.channels, c, 0), column_at(level.channels, c, 0), 0.02) << c;  // pelvis ~3 mm, head ~12 mm (neck)
+}
+
+// The settle runs Runge-Kutta-Chebyshev (settle_settings) within a budget of what Dormand-Prince
+// would spend at h_max. Independent answers: the same static equilibrium as above, reached in a
+// fraction of the old settle's calls (1 s at h_max 0.5 ms was ~12 000 calls); and a settle whose
+// tolerances make RKC exceed the budget (rtol 1e-10: a second-order method needs tiny steps there)
+// starts again with Dormand-Prince, which also carries the weight.
+TEST(InitialPosition, SettleUsesChebyshevWithinItsBudgetAndCarriesTheWeight) {
+  const Model m = compile_model(parse_case(kCase, "settle.yaml"));
+  const RunOutput out = run_simulation(m);
+  ASSERT_EQ(out.status, RunStatus::completed) << out.failure;
+  const auto& st = out.summary["settling"];
+  EXPECT_EQ(st["method"], "chebyshev_rkc");
+  EXPECT_FALSE(st.contains("abandoned_chebyshev_rkc_evaluations"));
+  const long budget = 6 * static_cast<long>(std::ceil(m.settle_time / integrator_settings(m).h_max)) + 100;
+  EXPECT_LT(st["rhs_evaluations"].get<long>(), budget / 3);
+}
+
+TEST(InitialPosition, OverBudgetSettleStartsAgainWithDormandPrince) {
+  std::string text = kCase;
+  text.replace(text.find("integrator: dormand_prince}"), 27,
+               "integrator: dormand_prince, tolerance: {relative: 1e-10, absolute: 1e-12}}");
+  text.replace(text.find("settle_time: 1.0 s"), 18, "settle_time: 0.3 s");
+  const Model m = compile_model(parse_case(text, "settle.yaml"));
+  const RunOutput out = run_simulation(m);
+  ASSERT_EQ(out.status, RunStatus::completed) << out.failure;
+  const auto& st = out.summary["settling"];
+  EXPECT_EQ(st["method"], "dormand_prince");
+  ASSERT_TRUE(st.contains("abandoned_chebyshev_rkc_evaluations"));
+  EXPECT_NE(st["abandoned_chebyshev_rkc_status"].get<std::string>().find("over its budget"), std::string::npos)
+      << st["abandoned_chebyshev_rkc_status"];
+  const long budget = 6 * static_cast<long>(std::ceil(m.settle_time / integrator_settings(m).h_max)) + 100;
+  EXPECT_GT(st["abandoned_chebyshev_rkc_evaluations"].get<long>(), budget) << st.dump();
+  const double weight = total_mass(m.occupant) * kStandardGravity;
+  const auto& t = out.channels;
+  const double support = column_at(t, "pan_normal_N", 0) + column_at(t, "floor_normal_N", 0);
+  EXPECT_NEAR(support / weight, 1.0, 0.05);  // after 0.3 s still settling: 3 % (1 s gives 0.5 %, above)
 }
 
 }  // namespace
