@@ -1,6 +1,7 @@
 #include "dynamics/forward_dynamics.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <utility>
 
 #include "dynamics/inverse_dynamics.hpp"
@@ -73,30 +74,90 @@ constexpr bool ancestor_ranges_exact() {
 }
 static_assert(ancestor_ranges_exact(), "a DOF's ancestors do not form two contiguous ranges");
 
-// y[0..n) -= a x[0..n); y and x never overlap (different columns, or a column and the rhs).
-inline void axpy_minus(double* __restrict__ y, const double* __restrict__ x, double a, int n) {
-  for (int j = 0; j < n; ++j) y[j] -= a * x[j];
+// y[0..N) -= a x[0..N) with N a compile-time constant, four (then two, then one) elements per
+// operation: GCC's generic vectors, packed AVX where the build has it, SSE2 pairs otherwise. Each
+// element gets the one product and difference of the scalar loop (no FMA: -ffp-contract=off), so
+// the result is bit-for-bit that loop's. y and x never overlap (different columns, or a column
+// and the rhs). Loads and stores through memcpy: the columns are only 8-byte aligned.
+using Pack4 = double __attribute__((vector_size(32)));
+using Pack2 = double __attribute__((vector_size(16)));
+template <typename P>
+inline P load_pack(const double* p) {
+  P v;
+  std::memcpy(&v, p, sizeof(P));
+  return v;
+}
+template <typename P>
+inline void store_pack(double* p, const P& v) {
+  std::memcpy(p, &v, sizeof(P));
+}
+template <int N>
+inline void axpy_minus_fixed(double* __restrict__ y, const double* __restrict__ x, double a) {
+  if constexpr (N >= 4) {
+    const Pack4 av = {a, a, a, a};
+    store_pack(y, load_pack<Pack4>(y) - av * load_pack<Pack4>(x));
+    axpy_minus_fixed<N - 4>(y + 4, x + 4, a);
+  } else if constexpr (N >= 2) {
+    const Pack2 av = {a, a};
+    store_pack(y, load_pack<Pack2>(y) - av * load_pack<Pack2>(x));
+    axpy_minus_fixed<N - 2>(y + 2, x + 2, a);
+  } else if constexpr (N == 1) {
+    y[0] -= a * x[0];
+  }
+}
+// y[0..N) *= a, the same way.
+template <int N>
+inline void scale_fixed(double* y, double a) {
+  if constexpr (N >= 4) {
+    const Pack4 av = {a, a, a, a};
+    store_pack(y, load_pack<Pack4>(y) * av);
+    scale_fixed<N - 4>(y + 4, a);
+  } else if constexpr (N >= 2) {
+    const Pack2 av = {a, a};
+    store_pack(y, load_pack<Pack2>(y) * av);
+    scale_fixed<N - 2>(y + 2, a);
+  } else if constexpr (N == 1) {
+    y[0] *= a;
+  }
+}
+
+// Column I's update in step K: H(A(i) + i, i) -= L(K, i) L(K, A(i) + i), where A(i) + i is
+// A(K) up to i: rows [0, min(g, I + 1)) and, for I in the second range, [s, I].
+template <int K, int I>
+inline void factor_update_column(MatV& h) {
+  constexpr int g = kAncestors.g[K], s = kAncestors.s[K];
+  double* ck = &h(0, K);
+  double* ci = &h(0, I);
+  const double lki = ck[I];
+  if constexpr (I < g) {
+    axpy_minus_fixed<I + 1>(ci, ck, lki);
+  } else {
+    axpy_minus_fixed<g>(ci, ck, lki);
+    axpy_minus_fixed<I - s + 1>(ci + s, ck + s, lki);
+  }
+}
+// Columns First, First + 1, ... of step K.
+template <int K, int First, int... I>
+inline void factor_update_columns(MatV& h, std::integer_sequence<int, I...>) {
+  (factor_update_column<K, First + I>(h), ...);
 }
 
 // Step k of Featherstone 2008, Table 6.3 (LTL), with k a compile-time constant so every loop
-// bound is one and the compiler unrolls the whole factorisation. L(k, i) (k > i) is stored at
+// bound is one and the whole factorisation is straight-line code. L(k, i) (k > i) is stored at
 // (i, k): column k of the stored matrix holds L(k, A(k)) contiguously per range. Each element
-// receives the same operations in the same order as the textbook loop over parent links.
+// receives the same operations in the same order as the textbook loop over parent links (the
+// second range's columns, then the first's, ascending within each, as before: different columns,
+// so the order between them does not matter for any element).
 template <int K>
 inline void factor_step(MatV& h) {
   constexpr int g = kAncestors.g[K], s = kAncestors.s[K], e = kAncestors.e[K];
   double* ck = &h(0, K);
   ck[K] = std::sqrt(ck[K]);
   const double inv = 1.0 / ck[K];
-  for (int j = 0; j < g; ++j) ck[j] *= inv;
-  for (int j = s; j < e; ++j) ck[j] *= inv;
-  // H(A(i) + i, i) -= L(k, i) L(k, A(i) + i) for each ancestor i; A(i) + i = A(k) up to i.
-  for (int i = s; i < e; ++i) {
-    double* ci = &h(0, i);
-    axpy_minus(ci, ck, ck[i], g);
-    axpy_minus(ci + s, ck + s, ck[i], i - s + 1);
-  }
-  for (int i = 0; i < g; ++i) axpy_minus(&h(0, i), ck, ck[i], i + 1);
+  scale_fixed<g>(ck, inv);
+  scale_fixed<e - s>(ck + s, inv);
+  factor_update_columns<K, s>(h, std::make_integer_sequence<int, e - s>{});
+  factor_update_columns<K, 0>(h, std::make_integer_sequence<int, g>{});
 }
 
 template <int... J>
@@ -115,8 +176,8 @@ inline void solve_lt_step(const MatV& l, VecV& x) {
   const double* ci = &l(0, I);
   x[I] /= ci[I];
   const double xi = x[I];
-  axpy_minus(x.data(), ci, xi, g);
-  axpy_minus(x.data() + s, ci + s, xi, e - s);
+  axpy_minus_fixed<g>(x.data(), ci, xi);
+  axpy_minus_fixed<e - s>(x.data() + s, ci + s, xi);
 }
 // x = L^-1 x for DOF I (ascending I), ancestors nearest first (descending index), the order of
 // the parent-link walk.
