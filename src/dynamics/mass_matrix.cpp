@@ -43,6 +43,74 @@ inline void crba_walk(OccupantData& d, MatV& h, int vi, Eigen::Matrix<double, 6,
   }
 }
 
+// The walk of a 3-DOF segment (ball joint) packed: F's six rows, each one pack over the three
+// columns (lane 3 unused), so a level costs about 40 packed operations instead of 3 x 60 scalar
+// ones. Every entry gets exactly the operations of the Eigen expressions of crba_walk above, in
+// their order: Eigen's 3 x 3 times 3 x N lazy product sums rows 0 and 1 as packets,
+// (p0 + p1) + p2, and row 2 as a scalar reduction, p0 + (p1 + p2); the cross product is
+// Eigen's (a1 b2 - a2 b1, a2 b0 - a0 b2, a0 b1 - a1 b0); subspace_dot's sums as in
+// subspace_dot.hpp. tests/dynamics/crba_packed_test.cpp holds the unpacked walk to compare with.
+using Pack4 = double __attribute__((vector_size(32)));
+inline Pack4 broadcast(double a) { return Pack4{a, a, a, a}; }
+
+struct Rows3 {
+  Pack4 row[6];
+};
+
+// (e x)_i for the three-row block x[0..2] in Eigen's order (above).
+inline void rotate_rows(const Mat3& e, const Pack4* x, Pack4* out) {
+  for (int i = 0; i < 2; ++i)
+    out[i] = (broadcast(e(i, 0)) * x[0] + broadcast(e(i, 1)) * x[1]) + broadcast(e(i, 2)) * x[2];
+  out[2] = broadcast(e(2, 0)) * x[0] + (broadcast(e(2, 1)) * x[1] + broadcast(e(2, 2)) * x[2]);
+}
+
+// subspace_dot<NV>(s, a, column c of F) for the three columns at once.
+template <int NV>
+inline Pack4 subspace_dot_rows(const Mat6& s, int a, const Rows3& f) {
+  const double* c = &s(0, a);
+  const Pack4* x = f.row;
+  if constexpr (NV == 6) {
+    if (a >= 3) return x[a - 3];
+    return broadcast(c[4]) * x[4] + (broadcast(c[3]) * x[3] + broadcast(c[5]) * x[5]);
+  } else if constexpr (NV == 3) {
+    if (a == 0) return (x[0] + broadcast(c[4]) * x[4]) + broadcast(c[5]) * x[5];
+    if (a == 1) return x[1] + (broadcast(c[3]) * x[3] + broadcast(c[5]) * x[5]);
+    return (x[2] + broadcast(c[4]) * x[4]) + broadcast(c[3]) * x[3];
+  } else {
+    static_assert(NV == 1, "joint DOF count 1, 3 or 6");
+    return x[1] + (broadcast(c[3]) * x[3] + broadcast(c[5]) * x[5]);
+  }
+}
+
+template <int J, bool kBothTriangles>
+inline void crba_walk3(OccupantData& d, MatV& h, int vi, Rows3& f) {
+  constexpr int p = kSegmentLayout[J].parent;
+  if constexpr (p >= 0) {
+    const Mat3& e = d.joint_rotation[J];
+    const Vec3& r = d.joint_offset[J];
+    Pack4 fp[3], top[3];
+    rotate_rows(e, f.row + 3, fp);
+    rotate_rows(e, f.row, top);
+    const Pack4 r0 = broadcast(r.x()), r1 = broadcast(r.y()), r2 = broadcast(r.z());
+    f.row[0] = top[0] + (r1 * fp[2] - r2 * fp[1]);
+    f.row[1] = top[1] + (r2 * fp[0] - r0 * fp[2]);
+    f.row[2] = top[2] + (r0 * fp[1] - r1 * fp[0]);
+    f.row[3] = fp[0];
+    f.row[4] = fp[1];
+    f.row[5] = fp[2];
+    constexpr SegmentLayout P = kSegmentLayout[p];
+    const Mat6& sp = d.motion_subspace[p];
+    for (int a = 0; a < P.nv; ++a) {
+      const Pack4 x = subspace_dot_rows<P.nv>(sp, a, f);
+      for (int c = 0; c < 3; ++c) {
+        h(P.v_index + a, vi + c) = x[c];
+        if constexpr (kBothTriangles) h(vi + c, P.v_index + a) = x[c];
+      }
+    }
+    crba_walk3<p, kBothTriangles>(d, h, vi, f);
+  }
+}
+
 template <int I, bool kBothTriangles>
 inline void crba_segment(OccupantData& d, MatV& h, double m, const Vec3& c1, const Mat3& ibar) {
   constexpr SegmentLayout L = kSegmentLayout[I];
@@ -76,7 +144,13 @@ inline void crba_segment(OccupantData& d, MatV& h, double m, const Vec3& c1, con
   for (int c = 0; c < NL; ++c)
     for (int r = 0; r < NL; ++r)
       if (kBothTriangles || r <= c) h(L.v_index + r, L.v_index + c) = spatial::subspace_dot<NL>(s, r, &f(0, c));
-  crba_walk<NL, I, kBothTriangles>(d, h, L.v_index, f);
+  if constexpr (NL == 3) {
+    Rows3 rows;
+    for (int k = 0; k < 6; ++k) rows.row[k] = Pack4{f(k, 0), f(k, 1), f(k, 2), 0.0};
+    crba_walk3<I, kBothTriangles>(d, h, L.v_index, rows);
+  } else {
+    crba_walk<NL, I, kBothTriangles>(d, h, L.v_index, f);
+  }
 }
 
 // Segment I of the leaves-to-root pass: its columns of A, then its composite body added to its
