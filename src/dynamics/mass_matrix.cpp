@@ -53,6 +53,7 @@ inline void crba_walk(OccupantData& d, MatV& h, int vi, Eigen::Matrix<double, 6,
 using Pack4 = double __attribute__((vector_size(32)));
 inline Pack4 broadcast(double a) { return Pack4{a, a, a, a}; }
 
+// Lane 3 repeats lane 2 (never read; see column_pack below).
 struct Rows3 {
   Pack4 row[6];
 };
@@ -146,10 +147,49 @@ inline void crba_segment(OccupantData& d, MatV& h, double m, const Vec3& c1, con
       if (kBothTriangles || r <= c) h(L.v_index + r, L.v_index + c) = spatial::subspace_dot<NL>(s, r, &f(0, c));
   if constexpr (NL == 3) {
     Rows3 rows;
-    for (int k = 0; k < 6; ++k) rows.row[k] = Pack4{f(k, 0), f(k, 1), f(k, 2), 0.0};
+    for (int k = 0; k < 6; ++k) rows.row[k] = Pack4{f(k, 0), f(k, 1), f(k, 2), f(k, 2)};  // lane 3 unread
     crba_walk3<I, kBothTriangles>(d, h, L.v_index, rows);
   } else {
     crba_walk<NL, I, kBothTriangles>(d, h, L.v_index, f);
+  }
+}
+
+// Column c of a 3 x 3 product, lanes = rows: the three products x_k b_k summed in Eigen's order
+// for a 3 x 3 lazy product (rows 0 and 1 ((x0 + x1) + x2), row 2 x0 + (x1 + x2); see above).
+inline Pack4 product_column(const Pack4& a0, const Pack4& a1, const Pack4& a2, double b0, double b1,
+                            double b2) {
+  const Pack4 x0 = a0 * broadcast(b0), x1 = a1 * broadcast(b1), x2 = a2 * broadcast(b2);
+  const Pack4 rows01 = (x0 + x1) + x2;
+  const Pack4 row2 = x0 + (x1 + x2);
+  return __builtin_shufflevector(rows01, row2, 0, 1, 6, 3);
+}
+// Lane 3 is never read; it repeats lane 2 (a zero there makes GCC emit a register-to-register
+// VEX vmovq that valgrind 3.19, which measures this code, cannot decode).
+inline Pack4 column_pack(const Mat3& a, int c) { return Pack4{a(0, c), a(1, c), a(2, c), a(2, c)}; }
+inline Pack4 vector_pack(const Vec3& a) { return Pack4{a.x(), a.y(), a.z(), a.z()}; }
+constexpr Pack4 kUnitColumn[3] = {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}};
+
+// out += E Ibar E^T + shift 1 - m r r^T - r hp^T - hp r^T, column by column in packs, each entry
+// bit-for-bit the Eigen expression it replaces:
+//   Mat3 ip = e * ibar * e.transpose();
+//   ip += shift * Mat3::Identity() - m * r * r.transpose() - r * hp.transpose() - hp * r.transpose();
+//   out += ip;
+// (the double product as two lazy 3 x 3 products, product_column; the outer products entry by
+// entry (m r_i) r_j, r_i hp_j, hp_i r_j; shift times the identity's 1 and 0).
+inline void add_shifted_inertia(const Mat3& e, const Mat3& ibar, const Vec3& r, const Vec3& hp,
+                                double m, double shift, Mat3& out) {
+  const Pack4 e0 = column_pack(e, 0), e1 = column_pack(e, 1), e2 = column_pack(e, 2);
+  Pack4 t[3];  // e * ibar
+  for (int c = 0; c < 3; ++c) t[c] = product_column(e0, e1, e2, ibar(0, c), ibar(1, c), ibar(2, c));
+  const Pack4 rv = vector_pack(r), hv = vector_pack(hp), mr = broadcast(m) * rv;
+  for (int c = 0; c < 3; ++c) {
+    const Pack4 rirt = product_column(t[0], t[1], t[2], e(c, 0), e(c, 1), e(c, 2));
+    const Pack4 shifted =
+        ((broadcast(shift) * kUnitColumn[c] - mr * broadcast(r[c])) - rv * broadcast(hp[c])) - hv * broadcast(r[c]);
+    const Pack4 col = column_pack(out, c) + (rirt + shifted);
+    out(0, c) = col[0];
+    out(1, c) = col[1];
+    out(2, c) = col[2];
   }
 }
 
@@ -168,12 +208,10 @@ inline void crba_step(OccupantData& d, MatV& h) {
     const Mat3& e = d.joint_rotation[I];
     const Vec3& r = d.joint_offset[I];
     const Vec3 hp = e * c1;
-    Mat3 ip = e * ibar * e.transpose();
-    ip += (m * r.squaredNorm() + 2.0 * r.dot(hp)) * Mat3::Identity() - m * r * r.transpose() -
-          r * hp.transpose() - hp * r.transpose();
+    const double shift = m * r.squaredNorm() + 2.0 * r.dot(hp);
+    add_shifted_inertia(e, ibar, r, hp, m, shift, d.scratch_inertia[p]);
     d.scratch_mass[p] += m;
     d.scratch_moment[p] += m * r + hp;
-    d.scratch_inertia[p] += ip;
   }
 }
 
