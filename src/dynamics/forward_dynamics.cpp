@@ -214,7 +214,11 @@ void compute_forward_dynamics(const OccupantModel& model, OccupantData& d, const
   // Solve A vdot = R - bias. A locked DOF gets a unit row and column and zero force, so its vdot
   // is 0 and the free DOFs see only their own block of A.
   d.vdot = d.joint_resistance - d.bias;
-  for (int k = 0; k < kNv; ++k) {
+  // Usually nothing is locked: one pass over the 29 flags (which the compiler can OR in wide
+  // words) instead of a test and branch per DOF.
+  bool any_locked = false;
+  for (const bool l : model.locked) any_locked |= l;
+  for (int k = 0; any_locked && k < kNv; ++k) {
     if (!model.locked[k]) continue;
     d.factor.row(k).setZero();
     d.factor.col(k).setZero();

@@ -112,6 +112,34 @@ inline void crba_walk3(OccupantData& d, MatV& h, int vi, Rows3& f) {
   }
 }
 
+// crba_segment for a 3-DOF (ball) segment straight in the row form of the packed walk: the same
+// entries as the Eigen expressions of crba_segment, entry for entry,
+//   F_top = Ibar + c1 x S_bot (column by column), F_bot = m S_bot - [c1]x, H_ii = S^T F,
+// with the cross product in Eigen's order and S^T F through subspace_dot_rows.
+template <int I, bool kBothTriangles>
+inline void crba_segment3(OccupantData& d, MatV& h, double m, const Vec3& c1, const Mat3& ibar) {
+  constexpr SegmentLayout L = kSegmentLayout[I];
+  const Mat6& s = d.motion_subspace[I];
+  auto row_of = [](const auto& a, int r0) { return Pack4{a(r0, 0), a(r0, 1), a(r0, 2), a(r0, 2)}; };
+  const Pack4 b0 = row_of(s, 3), b1 = row_of(s, 4), b2 = row_of(s, 5);  // rows of S_bot
+  const Pack4 cx = broadcast(c1.x()), cy = broadcast(c1.y()), cz = broadcast(c1.z());
+  Rows3 f;
+  f.row[0] = row_of(ibar, 0) + (cy * b2 - cz * b1);
+  f.row[1] = row_of(ibar, 1) + (cz * b0 - cx * b2);
+  f.row[2] = row_of(ibar, 2) + (cx * b1 - cy * b0);
+  // Rows of [c1]x: (0, -cz, cy), (cz, 0, -cx), (-cy, cx, 0).
+  const Pack4 mm = broadcast(m);
+  f.row[3] = mm * b0 - Pack4{0.0, -c1.z(), c1.y(), c1.y()};
+  f.row[4] = mm * b1 - Pack4{c1.z(), 0.0, -c1.x(), -c1.x()};
+  f.row[5] = mm * b2 - Pack4{-c1.y(), c1.x(), 0.0, 0.0};
+  for (int r = 0; r < 3; ++r) {
+    const Pack4 x = subspace_dot_rows<3>(s, r, f);
+    for (int c = 0; c < 3; ++c)
+      if (kBothTriangles || r <= c) h(L.v_index + r, L.v_index + c) = x[c];
+  }
+  crba_walk3<I, kBothTriangles>(d, h, L.v_index, f);
+}
+
 template <int I, bool kBothTriangles>
 inline void crba_segment(OccupantData& d, MatV& h, double m, const Vec3& c1, const Mat3& ibar) {
   constexpr SegmentLayout L = kSegmentLayout[I];
@@ -123,35 +151,20 @@ inline void crba_segment(OccupantData& d, MatV& h, double m, const Vec3& c1, con
   F f;
   // The angular rows of S are unit columns (ball 1, hinge e_y, free [0 1]), so Ibar times them is
   // Ibar's own columns, exactly (the dense product only adds zeros).
-  if constexpr (NL == 3) {
-    f.template topRows<3>() = ibar + cross_columns<3>(c1, si.template bottomRows<3>());
-  } else if constexpr (NL == 1) {
+  static_assert(NL != 3, "3-DOF segments: crba_segment3");
+  if constexpr (NL == 1) {
     f.template topRows<3>() = ibar.col(1) + cross_columns<1>(c1, si.template bottomRows<3>());
   } else {
     f.template topLeftCorner<3, 3>() = cross_columns<3>(c1, s.template block<3, 3>(3, 0));
     f.template topRightCorner<3, 3>() = ibar;
   }
-  if constexpr (NL == 3) {
-    // c1 x (unit column) is a column of [c1]x, entry for entry (the cross product's other terms
-    // are products with 0).
-    Mat3 c1x;
-    c1x << 0, -c1.z(), c1.y(), c1.z(), 0, -c1.x(), -c1.y(), c1.x(), 0;
-    f.template bottomRows<3>() = m * si.template bottomRows<3>() - c1x;
-  } else {
-    f.template bottomRows<3>() =
-        m * si.template bottomRows<3>() - cross_columns<NL>(c1, si.template topRows<3>());
-  }
+  f.template bottomRows<3>() =
+      m * si.template bottomRows<3>() - cross_columns<NL>(c1, si.template topRows<3>());
   // H_ii = S^T F (upper triangle; both for the full matrix).
   for (int c = 0; c < NL; ++c)
     for (int r = 0; r < NL; ++r)
       if (kBothTriangles || r <= c) h(L.v_index + r, L.v_index + c) = spatial::subspace_dot<NL>(s, r, &f(0, c));
-  if constexpr (NL == 3) {
-    Rows3 rows;
-    for (int k = 0; k < 6; ++k) rows.row[k] = Pack4{f(k, 0), f(k, 1), f(k, 2), f(k, 2)};  // lane 3 unread
-    crba_walk3<I, kBothTriangles>(d, h, L.v_index, rows);
-  } else {
-    crba_walk<NL, I, kBothTriangles>(d, h, L.v_index, f);
-  }
+  crba_walk<NL, I, kBothTriangles>(d, h, L.v_index, f);
 }
 
 // Column c of a 3 x 3 product, lanes = rows: the three products x_k b_k summed in Eigen's order
@@ -202,7 +215,10 @@ inline void crba_step(OccupantData& d, MatV& h) {
   const double m = d.scratch_mass[I];
   const Vec3 c1 = d.scratch_moment[I];
   const Mat3 ibar = d.scratch_inertia[I];
-  crba_segment<I, kBothTriangles>(d, h, m, c1, ibar);
+  if constexpr (L.nv == 3)
+    crba_segment3<I, kBothTriangles>(d, h, m, c1, ibar);
+  else
+    crba_segment<I, kBothTriangles>(d, h, m, c1, ibar);
   if constexpr (L.parent >= 0) {
     constexpr int p = L.parent;
     const Mat3& e = d.joint_rotation[I];
