@@ -1,5 +1,6 @@
 #include "dynamics/mass_matrix.hpp"
 
+#include <array>
 #include <utility>
 
 #include "dynamics/spatial.hpp"
@@ -21,10 +22,10 @@ Eigen::Matrix<double, 3, N> cross_columns(const Vec3& a, const Eigen::MatrixBase
 // The F = Ic_i S_i columns of segment I, carried to the root (Featherstone 2008, Table 6.2),
 // with the segment's DOF count NL (1, 3 or 6) and its ancestors compile-time constants so every
 // product is a small fixed-size expression and the walk to the root is unrolled.
-template <int NL, int J, bool kBothTriangles>
+template <int NL, int J, bool kBothTriangles, int kLevels = kNumSegments>
 inline void crba_walk(OccupantData& d, MatV& h, int vi, Eigen::Matrix<double, 6, NL>& f) {
   constexpr int p = kSegmentLayout[J].parent;
-  if constexpr (p >= 0) {
+  if constexpr (p >= 0 && kLevels > 0) {
     // H_ij = S_j^T (jX_i^T F).
     const Mat3& e = d.joint_rotation[J];
     const Vec3& r = d.joint_offset[J];
@@ -39,7 +40,7 @@ inline void crba_walk(OccupantData& d, MatV& h, int vi, Eigen::Matrix<double, 6,
         h(P.v_index + a, vi + c) = x;
         if constexpr (kBothTriangles) h(vi + c, P.v_index + a) = x;
       }
-    crba_walk<NL, p, kBothTriangles>(d, h, vi, f);
+    crba_walk<NL, p, kBothTriangles, kLevels - 1>(d, h, vi, f);
   }
 }
 
@@ -53,7 +54,10 @@ inline void crba_walk(OccupantData& d, MatV& h, int vi, Eigen::Matrix<double, 6,
 using Pack4 = double __attribute__((vector_size(32)));
 inline Pack4 broadcast(double a) { return Pack4{a, a, a, a}; }
 
-// Lane 3 repeats lane 2 (never read; see column_pack below).
+// Lane 3: the F column of the segment's hinge child (the neck on the chest, a forearm on its upper
+// arm, a lower leg on its thigh), which from the parent's frame on walks the same path to the root
+// with the same transforms: one walk for four columns (kV3 = its DOF). Without one it repeats
+// lane 2 and is never read.
 struct Rows3 {
   Pack4 row[6];
 };
@@ -83,7 +87,7 @@ inline Pack4 subspace_dot_rows(const Mat6& s, int a, const Rows3& f) {
   }
 }
 
-template <int J, bool kBothTriangles>
+template <int J, bool kBothTriangles, int kV3>
 inline void crba_walk3(OccupantData& d, MatV& h, int vi, Rows3& f) {
   constexpr int p = kSegmentLayout[J].parent;
   if constexpr (p >= 0) {
@@ -107,8 +111,12 @@ inline void crba_walk3(OccupantData& d, MatV& h, int vi, Rows3& f) {
         h(P.v_index + a, vi + c) = x[c];
         if constexpr (kBothTriangles) h(vi + c, P.v_index + a) = x[c];
       }
+      if constexpr (kV3 >= 0) {
+        h(P.v_index + a, kV3) = x[3];
+        if constexpr (kBothTriangles) h(kV3, P.v_index + a) = x[3];
+      }
     }
-    crba_walk3<p, kBothTriangles>(d, h, vi, f);
+    crba_walk3<p, kBothTriangles, kV3>(d, h, vi, f);
   }
 }
 
@@ -116,8 +124,33 @@ inline void crba_walk3(OccupantData& d, MatV& h, int vi, Rows3& f) {
 // entries as the Eigen expressions of crba_segment, entry for entry,
 //   F_top = Ibar + c1 x S_bot (column by column), F_bot = m S_bot - [c1]x, H_ii = S^T F,
 // with the cross product in Eigen's order and S^T F through subspace_dot_rows.
+// The hinge child of a segment (-1: none); at most one per segment in this tree.
+constexpr int hinge_child(int parent) {
+  int child = -1;
+  for (int i = 0; i < kNumSegments; ++i)
+    if (kSegmentLayout[i].parent == parent && kSegmentLayout[i].type == JointType::kHinge) {
+      if (child >= 0) return -2;
+      child = i;
+    }
+  return child;
+}
+constexpr bool hinge_children_ok() {
+  for (int i = 0; i < kNumSegments; ++i) {
+    if (hinge_child(i) == -2) return false;
+    // A hinge's column joins its parent's packed walk: the parent must be a ball segment.
+    if (kSegmentLayout[i].type == JointType::kHinge && kSegmentLayout[kSegmentLayout[i].parent].nv != 3) return false;
+  }
+  return true;
+}
+static_assert(hinge_children_ok(), "hinge columns ride in lane 3 of their ball parent's walk");
+
+// A hinge segment's F column after its first level (in its parent's axes), waiting for the
+// parent's walk; indexed by the parent.
+using PendingColumns = std::array<Vec6, kNumSegments>;
+
 template <int I, bool kBothTriangles>
-inline void crba_segment3(OccupantData& d, MatV& h, double m, const Vec3& c1, const Mat3& ibar) {
+inline void crba_segment3(OccupantData& d, MatV& h, double m, const Vec3& c1, const Mat3& ibar,
+                          const PendingColumns& pending) {
   constexpr SegmentLayout L = kSegmentLayout[I];
   const Mat6& s = d.motion_subspace[I];
   auto row_of = [](const auto& a, int r0) { return Pack4{a(r0, 0), a(r0, 1), a(r0, 2), a(r0, 2)}; };
@@ -137,11 +170,18 @@ inline void crba_segment3(OccupantData& d, MatV& h, double m, const Vec3& c1, co
     for (int c = 0; c < 3; ++c)
       if (kBothTriangles || r <= c) h(L.v_index + r, L.v_index + c) = x[c];
   }
-  crba_walk3<I, kBothTriangles>(d, h, L.v_index, f);
+  constexpr int child = hinge_child(I);
+  if constexpr (child >= 0) {
+    for (int k = 0; k < 6; ++k) f.row[k][3] = pending[I][k];
+    crba_walk3<I, kBothTriangles, kSegmentLayout[child].v_index>(d, h, L.v_index, f);
+  } else {
+    crba_walk3<I, kBothTriangles, -1>(d, h, L.v_index, f);
+  }
 }
 
 template <int I, bool kBothTriangles>
-inline void crba_segment(OccupantData& d, MatV& h, double m, const Vec3& c1, const Mat3& ibar) {
+inline void crba_segment(OccupantData& d, MatV& h, double m, const Vec3& c1, const Mat3& ibar,
+                         PendingColumns& pending) {
   constexpr SegmentLayout L = kSegmentLayout[I];
   constexpr int NL = L.nv;
   using F = Eigen::Matrix<double, 6, NL>;
@@ -164,7 +204,13 @@ inline void crba_segment(OccupantData& d, MatV& h, double m, const Vec3& c1, con
   for (int c = 0; c < NL; ++c)
     for (int r = 0; r < NL; ++r)
       if (kBothTriangles || r <= c) h(L.v_index + r, L.v_index + c) = spatial::subspace_dot<NL>(s, r, &f(0, c));
-  crba_walk<NL, I, kBothTriangles>(d, h, L.v_index, f);
+  if constexpr (NL == 1) {
+    // One level to the (ball) parent, then the rest in lane 3 of the parent's walk.
+    crba_walk<NL, I, kBothTriangles, 1>(d, h, L.v_index, f);
+    pending[L.parent] = f;
+  } else {
+    crba_walk<NL, I, kBothTriangles>(d, h, L.v_index, f);
+  }
 }
 
 // Column c of a 3 x 3 product, lanes = rows: the three products x_k b_k summed in Eigen's order
@@ -210,15 +256,15 @@ inline void add_shifted_inertia(const Mat3& e, const Mat3& ibar, const Vec3& r, 
 // parent's: rotated into parent axes, then the origin shifted (parallel-axis theorem in the form
 // Ibar_A = Ibar' + m(|r|^2 1 - r r^T) + 2(r.h')1 - r h'^T - h' r^T).
 template <int I, bool kBothTriangles>
-inline void crba_step(OccupantData& d, MatV& h) {
+inline void crba_step(OccupantData& d, MatV& h, PendingColumns& pending) {
   constexpr SegmentLayout L = kSegmentLayout[I];
   const double m = d.scratch_mass[I];
   const Vec3 c1 = d.scratch_moment[I];
   const Mat3 ibar = d.scratch_inertia[I];
   if constexpr (L.nv == 3)
-    crba_segment3<I, kBothTriangles>(d, h, m, c1, ibar);
+    crba_segment3<I, kBothTriangles>(d, h, m, c1, ibar, pending);
   else
-    crba_segment<I, kBothTriangles>(d, h, m, c1, ibar);
+    crba_segment<I, kBothTriangles>(d, h, m, c1, ibar, pending);
   if constexpr (L.parent >= 0) {
     constexpr int p = L.parent;
     const Mat3& e = d.joint_rotation[I];
@@ -233,7 +279,8 @@ inline void crba_step(OccupantData& d, MatV& h) {
 
 template <bool kBothTriangles, int... J>
 inline void crba_all(OccupantData& d, MatV& h, std::integer_sequence<int, J...>) {
-  (crba_step<kNumSegments - 1 - J, kBothTriangles>(d, h), ...);  // leaves (highest index) first
+  PendingColumns pending;
+  (crba_step<kNumSegments - 1 - J, kBothTriangles>(d, h, pending), ...);  // leaves (highest index) first
 }
 
 template <bool kBothTriangles>
