@@ -61,10 +61,27 @@ Vec3 anisotropic_stop_moment(const JointResistance& j, const Vec3& phi, const Ve
 
 }  // namespace
 
+namespace {
+
+// The dummy's constant moment T tanh(|w| / w0) w_hat, with its limit T w / w0 at rest.
+void subtract_ball_friction(const JointResistance& j, const Vec3& w, Vec3& m) {
+  if (j.friction_torque > 0.0) {
+    const double rate = w.norm();
+    const double k = rate > 1e-12 ? std::tanh(rate / j.friction_rate) / rate : 1.0 / j.friction_rate;
+    m -= j.friction_torque * k * w;
+  }
+}
+
+bool has_anisotropic_stop(const JointResistance& j) {
+  return j.ball_limit_positive.minCoeff() > 0.0 && j.ball_limit_negative.minCoeff() > 0.0;
+}
+
+}  // namespace
+
 Vec3 compute_ball_resistance(const JointResistance& j, const Vec3& phi, const Vec3& w) {
   Vec3 m = -j.damping * w;
   const double angle = phi.norm();
-  if (j.ball_limit_positive.minCoeff() > 0.0 && j.ball_limit_negative.minCoeff() > 0.0) {
+  if (has_anisotropic_stop(j)) {
     m += anisotropic_stop_moment(j, phi, w);
   } else if (angle > 1e-12) {
     // The spring acts along the rotation axis: its moment is -dV/d|phi| phi_hat, conservative
@@ -72,14 +89,62 @@ Vec3 compute_ball_resistance(const JointResistance& j, const Vec3& phi, const Ve
     const Vec3 axis = phi / angle;
     m -= stop_with_damping(j, angle - j.upper_limit, axis.dot(w)) * axis;
   }
-  if (j.friction_torque > 0.0) {
-    const double rate = w.norm();
-    // T tanh(|w| / w0) w_hat, with its limit T w / w0 at rest.
-    const double k = rate > 1e-12 ? std::tanh(rate / j.friction_rate) / rate : 1.0 / j.friction_rate;
-    m -= j.friction_torque * k * w;
-  }
+  subtract_ball_friction(j, w, m);
   return m;
 }
+
+namespace {
+
+// An upper bound of cos x on [0, pi]: its Taylor polynomial to x^8 / 8!, an alternating series
+// whose terms decrease there (x^2 / ((2k + 1)(2k + 2)) < 1 for k >= 4), so stopping after a
+// positive term overestimates: cos x <= S_8(x), within 3e-4 at x = 2, 2.4e-2 at pi.
+double cos_upper_bound(double x) {
+  const double x2 = x * x;
+  return 1.0 - 0.5 * x2 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
+}
+
+// A ball joint's stop certainly adds nothing at the rotation of the quaternion (qw, qv) (any
+// norm), so its rotation vector (a normalisation, an atan2, a square root and a division) is not
+// needed. The angle theta = 2 atan2(|qv|, |qw|) has cos theta = (qw^2 - |qv|^2) / (qw^2 + |qv|^2),
+// and theta < L when that exceeds cos_upper_bound(L) by a margin of 1e-9, far above the rounding
+// here and in the full path's atan2 (~1e-15). For the per-axis stop, |D^-1 phi| <= |phi| / min L_i,
+// so below the smallest of the six limits its s stays < 1; a limit >= pi is never exceeded (theta
+// <= pi). Rotations under 1e-6 |qw| (and qw = 0, NaN) take the full path: there the isotropic
+// branch's angle > 1e-12 test decides.
+bool ball_stop_certainly_inactive(const JointResistance& j, bool anisotropic, double qw, const Vec3& qv) {
+  const double w2 = qw * qw, s2 = qv.squaredNorm();
+  if (!(w2 > 0.0) || !(s2 > 1e-12 * w2)) return false;
+  const double limit = anisotropic ? std::min(j.ball_limit_positive.minCoeff(), j.ball_limit_negative.minCoeff())
+                                   : j.upper_limit;
+  if (!(limit > 0.0)) return false;
+  if (limit >= kPi) return true;
+  const double n2 = w2 + s2;
+  return (w2 - s2) - cos_upper_bound(limit) * n2 > 1e-9 * n2;
+}
+
+// compute_ball_resistance's result, bit for bit, when ball_stop_certainly_inactive: the damping,
+// the inactive stop's exact contribution and the friction. An inactive stop still adds zeros: the
+// per-axis one + (0, 0, 0), the isotropic one - 0 * phi_hat, whose zeros carry the signs of
+// phi = (angle / |u|) u, u = the quaternion's vector part in the hemisphere qw >= 0 (so a -0
+// of the damping moment comes out as the full path leaves it; the normalisation keeps signs).
+Vec3 ball_resistance_inside_stop(const JointResistance& j, bool anisotropic, double qw, const Vec3& qv,
+                                 const Vec3& w) {
+  Vec3 m = -j.damping * w;
+  if (anisotropic) {
+    m += Vec3::Zero();
+  } else {
+    // The hemisphere flip exactly as rotation_vector_from_quat does it (Eigen's AVX negation of
+    // four coefficients is 0 - x, so a flipped zero comes out +0, its SSE2 one flips the sign).
+    Quat q(qw, qv.x(), qv.y(), qv.z());
+    if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+    const Vec3 u = q.vec();
+    for (int i = 0; i < 3; ++i) m[i] -= std::copysign(0.0, u[i]);
+  }
+  subtract_ball_friction(j, w, m);
+  return m;
+}
+
+}  // namespace
 
 void compute_joint_resistance(const OccupantModel& model, OccupantData& d) {
   d.joint_resistance.head<6>().setZero();
@@ -90,9 +155,15 @@ void compute_joint_resistance(const OccupantModel& model, OccupantData& d) {
       d.joint_resistance[L.v_index] = compute_hinge_resistance(r, d.q[L.q_index], d.v[L.v_index]);
     } else {
       const int qi = L.q_index;
-      const Quat qr = Quat(d.q[qi], d.q[qi + 1], d.q[qi + 2], d.q[qi + 3]).normalized();
-      d.joint_resistance.segment<3>(L.v_index) = compute_ball_resistance(
-          r, rotation_vector_from_quat(qr), d.v.segment<3>(L.v_index));
+      const Vec3 w = d.v.segment<3>(L.v_index);
+      const bool anisotropic = has_anisotropic_stop(r);
+      const Vec3 qv(d.q[qi + 1], d.q[qi + 2], d.q[qi + 3]);
+      if (ball_stop_certainly_inactive(r, anisotropic, d.q[qi], qv)) {
+        d.joint_resistance.segment<3>(L.v_index) = ball_resistance_inside_stop(r, anisotropic, d.q[qi], qv, w);
+      } else {
+        const Quat qr = Quat(d.q[qi], d.q[qi + 1], d.q[qi + 2], d.q[qi + 3]).normalized();
+        d.joint_resistance.segment<3>(L.v_index) = compute_ball_resistance(r, rotation_vector_from_quat(qr), w);
+      }
     }
   }
 }
