@@ -121,6 +121,27 @@ inline void scale_fixed(double* y, double a) {
   }
 }
 
+// y[0..N) = ((y - a2 x2) - a1 x1) - a0 x0: three consecutive axpy_minus_fixed on y in one pass
+// (the same three products and differences per element, in that order).
+template <int N>
+inline void axpy3_minus_fixed(double* __restrict__ y, const double* __restrict__ x2, double a2,
+                              const double* __restrict__ x1, double a1, const double* __restrict__ x0,
+                              double a0) {
+  if constexpr (N >= 4) {
+    const Pack4 b2 = {a2, a2, a2, a2}, b1 = {a1, a1, a1, a1}, b0 = {a0, a0, a0, a0};
+    store_pack(y, ((load_pack<Pack4>(y) - b2 * load_pack<Pack4>(x2)) - b1 * load_pack<Pack4>(x1)) -
+                      b0 * load_pack<Pack4>(x0));
+    axpy3_minus_fixed<N - 4>(y + 4, x2 + 4, a2, x1 + 4, a1, x0 + 4, a0);
+  } else if constexpr (N >= 2) {
+    const Pack2 b2 = {a2, a2}, b1 = {a1, a1}, b0 = {a0, a0};
+    store_pack(y, ((load_pack<Pack2>(y) - b2 * load_pack<Pack2>(x2)) - b1 * load_pack<Pack2>(x1)) -
+                      b0 * load_pack<Pack2>(x0));
+    axpy3_minus_fixed<N - 2>(y + 2, x2 + 2, a2, x1 + 2, a1, x0 + 2, a0);
+  } else if constexpr (N == 1) {
+    y[0] = ((y[0] - a2 * x2[0]) - a1 * x1[0]) - a0 * x0[0];
+  }
+}
+
 // Column I's update in step K: H(A(i) + i, i) -= L(K, i) L(K, A(i) + i), where A(i) + i is
 // A(K) up to i: rows [0, min(g, I + 1)) and, for I in the second range, [s, I].
 template <int K, int I>
@@ -149,20 +170,87 @@ inline void factor_update_columns(MatV& h, std::integer_sequence<int, I...>) {
 // second range's columns, then the first's, ascending within each, as before: different columns,
 // so the order between them does not matter for any element).
 template <int K>
-inline void factor_step(MatV& h) {
+inline void factor_scale(MatV& h) {
   constexpr int g = kAncestors.g[K], s = kAncestors.s[K], e = kAncestors.e[K];
   double* ck = &h(0, K);
   ck[K] = std::sqrt(ck[K]);
   const double inv = 1.0 / ck[K];
   scale_fixed<g>(ck, inv);
   scale_fixed<e - s>(ck + s, inv);
+}
+template <int K>
+inline void factor_step(MatV& h) {
+  constexpr int g = kAncestors.g[K], s = kAncestors.s[K], e = kAncestors.e[K];
+  factor_scale<K>(h);
   factor_update_columns<K, s>(h, std::make_integer_sequence<int, e - s>{});
   factor_update_columns<K, 0>(h, std::make_integer_sequence<int, g>{});
 }
 
+// Column I (a common ancestor of K0, K0 + 1, K0 + 2) updated by the three steps K0 + 2, K0 + 1,
+// K0 in one pass: rows A(K0) up to I, the same for all three (A(K0 + 1) = A(K0) + {K0}, ...).
+template <int K0, int I>
+inline void factor_update_column3(MatV& h) {
+  constexpr int g = kAncestors.g[K0], s = kAncestors.s[K0];
+  const double* c2 = &h(0, K0 + 2);
+  const double* c1 = &h(0, K0 + 1);
+  const double* c0 = &h(0, K0);
+  double* ci = &h(0, I);
+  if constexpr (I < g) {
+    axpy3_minus_fixed<I + 1>(ci, c2, c2[I], c1, c1[I], c0, c0[I]);
+  } else {
+    axpy3_minus_fixed<g>(ci, c2, c2[I], c1, c1[I], c0, c0[I]);
+    axpy3_minus_fixed<I - s + 1>(ci + s, c2 + s, c2[I], c1 + s, c1[I], c0 + s, c0[I]);
+  }
+}
+template <int K0, int First, int... I>
+inline void factor_update_columns3(MatV& h, std::integer_sequence<int, I...>) {
+  (factor_update_column3<K0, First + I>(h), ...);
+}
+
+// The three steps of a ball joint's DOFs K0 < K0 + 1 < K0 + 2 (a chain: each the parent of the
+// next), reordered by column, never within one: step K0 + 2 on columns K0 + 1 and K0, step K0 + 1
+// on column K0, then the common ancestors' columns take the three steps' updates fused
+// (factor_update_column3). Every element receives the same operations in the same order as in
+// three factor_steps.
+template <int K0>
+inline void factor_joint3(MatV& h) {
+  static_assert(kDofParent[K0 + 1] == K0 && kDofParent[K0 + 2] == K0 + 1, "a 3-DOF chain");
+  constexpr int g = kAncestors.g[K0], s = kAncestors.s[K0], e = kAncestors.e[K0];
+  factor_scale<K0 + 2>(h);
+  factor_update_column<K0 + 2, K0 + 1>(h);
+  factor_update_column<K0 + 2, K0>(h);
+  factor_scale<K0 + 1>(h);
+  factor_update_column<K0 + 1, K0>(h);
+  factor_scale<K0>(h);
+  factor_update_columns3<K0, s>(h, std::make_integer_sequence<int, e - s>{});
+  factor_update_columns3<K0, 0>(h, std::make_integer_sequence<int, g>{});
+}
+
+// DOF K is the last of a ball joint (or the pelvis's rotation or translation triple): the
+// fused three steps; the first or middle of one: nothing (done with the last); else one step.
+constexpr bool is_triple_last(int k) {
+  for (int i = 0; i < kNumSegments; ++i) {
+    const SegmentLayout& L = kSegmentLayout[i];
+    if (L.nv == 3 && k == L.v_index + 2) return true;
+    if (L.nv == 6 && (k == L.v_index + 2 || k == L.v_index + 5)) return true;
+  }
+  return false;
+}
+constexpr bool in_triple(int k) {
+  return is_triple_last(k) || (k + 1 < kNv && is_triple_last(k + 1)) || (k + 2 < kNv && is_triple_last(k + 2));
+}
+template <int K>
+inline void factor_dof(MatV& h) {
+  if constexpr (is_triple_last(K)) {
+    factor_joint3<K - 2>(h);
+  } else if constexpr (!in_triple(K)) {
+    factor_step<K>(h);
+  }
+}
+
 template <int... J>
 inline void factor_all(MatV& h, std::integer_sequence<int, J...>) {
-  (factor_step<kNv - 1 - J>(h), ...);  // k = n-1 down to 0
+  (factor_dof<kNv - 1 - J>(h), ...);  // k = n-1 down to 0
 }
 }  // namespace
 
