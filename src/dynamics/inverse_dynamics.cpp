@@ -20,6 +20,15 @@ inline void project_onto_subspace(const SegmentLayout& L, const Mat6& s, const V
   }
 }
 
+// R^T x with the sums of Eigen's product of a plain 3 x 3 matrix (the copy Mat3 rt = R^T this
+// replaces) and a vector: rows 0 and 1 ((p0 + p1) + p2) as one packet, row 2 p0 + (p1 + p2) as a
+// scalar reduction; without materialising R^T (tests/dynamics/rnea_reference_test.cpp).
+inline Vec3 transpose_times(const Mat3& r, const Vec3& x) {
+  return Vec3((r(0, 0) * x[0] + r(1, 0) * x[1]) + r(2, 0) * x[2],
+              (r(0, 1) * x[0] + r(1, 1) * x[1]) + r(2, 1) * x[2],
+              r(0, 2) * x[0] + (r(1, 2) * x[1] + r(2, 2) * x[2]));
+}
+
 // kZeroVdot: vdot = 0 (the bias forces of forward dynamics), so the S vdot terms, exact zeros, are
 // left out.
 template <bool kZeroVdot>
@@ -42,9 +51,9 @@ void newton_euler(const OccupantModel& model, OccupantData& d, [[maybe_unused]] 
     f << sp.inertia.cwiseProduct(a.head<3>()), sp.mass * a.tail<3>();
     f += spatial::cross_force(v, iv);
     // External wrench and weight, both given in world axes, moved into body axes (origin = CoM).
-    const Mat3 rt = d.rotation[i].transpose();
-    f.head<3>() -= rt * d.external_moment[i];
-    f.tail<3>() -= rt * (d.external_force[i] + sp.mass * gravity);
+    const Mat3& rot = d.rotation[i];
+    f.head<3>() -= transpose_times(rot, d.external_moment[i]);
+    f.tail<3>() -= transpose_times(rot, d.external_force[i] + sp.mass * gravity);
     d.scratch_force[i] = f;
   }
   // Backward pass: tau_i = S_i^T f_i; f_p += iX_p^T f_i.

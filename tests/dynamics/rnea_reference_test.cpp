@@ -1,0 +1,113 @@
+// The RNEA of inverse_dynamics.cpp (external wrench moved to body axes without copying R^T)
+// against the RNEA it replaced, kept verbatim below as the second method: the same generalised
+// forces, body accelerations and joint forces bit for bit, at vdot = 0 (the bias forces) and at
+// random vdot, on random asymmetric occupants with random external wrenches. (That RNEA is itself
+// checked against Kane's equations in equations_of_motion_test.cpp.)
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "dynamics/inverse_dynamics.hpp"
+#include "dynamics/kinematics.hpp"
+#include "dynamics/spatial.hpp"
+#include "dynamics/subspace_dot.hpp"
+#include "test_model.hpp"
+
+namespace seatsim {
+namespace rnea_reference_test {
+
+// ---- the RNEA before (src/dynamics/inverse_dynamics.cpp at 3eb8806), unchanged ----
+// tau_i = S_i^T f_i without the structural zeros of S (bit-for-bit the dense dot, subspace_dot.hpp).
+inline void project_onto_subspace(const SegmentLayout& L, const Mat6& s, const Vec6& f, VecV& tau) {
+  switch (L.nv) {
+    case 1: tau[L.v_index] = spatial::subspace_dot<1>(s, 0, f.data()); break;
+    case 3:
+      for (int k = 0; k < 3; ++k) tau[L.v_index + k] = spatial::subspace_dot<3>(s, k, f.data());
+      break;
+    default:
+      for (int k = 0; k < 6; ++k) tau[L.v_index + k] = spatial::subspace_dot<6>(s, k, f.data());
+      break;
+  }
+}
+
+// kZeroVdot: vdot = 0 (the bias forces of forward dynamics), so the S vdot terms, exact zeros, are
+// left out.
+template <bool kZeroVdot>
+void reference_newton_euler(const OccupantModel& model, OccupantData& d, [[maybe_unused]] const VecV& vdot, const Vec3& gravity, VecV& tau) {
+  // Forward pass: a_i = iX_p a_p + S_i vdot_i + c_i; f_i = I_i a_i + v_i x* I_i v_i - f_ext - f_g.
+  for (int i = 0; i < kNumSegments; ++i) {
+    const SegmentLayout& L = kSegmentLayout[i];
+    Vec6 a = d.velocity_bias[i];
+    if (L.parent >= 0)
+      a += spatial::motion_to_child(d.joint_rotation[i], d.joint_offset[i], d.scratch_acc[L.parent]);
+    if constexpr (!kZeroVdot)
+      for (int k = 0; k < L.nv; ++k) a += d.motion_subspace[i].col(k) * vdot[L.v_index + k];
+    d.scratch_acc[i] = a;
+
+    const SegmentProperties& sp = model.segments[i];
+    const Vec6& v = d.body_velocity[i];
+    Vec6 iv;
+    iv << sp.inertia.cwiseProduct(v.head<3>()), sp.mass * v.tail<3>();
+    Vec6 f;
+    f << sp.inertia.cwiseProduct(a.head<3>()), sp.mass * a.tail<3>();
+    f += spatial::cross_force(v, iv);
+    // External wrench and weight, both given in world axes, moved into body axes (origin = CoM).
+    const Mat3 rt = d.rotation[i].transpose();
+    f.head<3>() -= rt * d.external_moment[i];
+    f.tail<3>() -= rt * (d.external_force[i] + sp.mass * gravity);
+    d.scratch_force[i] = f;
+  }
+  // Backward pass: tau_i = S_i^T f_i; f_p += iX_p^T f_i.
+  for (int i = kNumSegments - 1; i >= 0; --i) {
+    const SegmentLayout& L = kSegmentLayout[i];
+    const Vec6& f = d.scratch_force[i];
+    project_onto_subspace(L, d.motion_subspace[i], f, tau);
+    if (L.parent >= 0)
+      d.scratch_force[L.parent] += spatial::force_to_parent(d.joint_rotation[i], d.joint_offset[i], f);
+  }
+}
+
+// ---- end of the old RNEA ----
+
+TEST(RneaReference, BiasAndInverseDynamicsEqualTheOldRneaBitForBit) {
+  int compared = 0;
+  for (unsigned seed = 1; seed <= 15; ++seed) {
+    const OccupantModel m = testing::make_random_model(seed);
+    OccupantData d;
+    testing::set_random_state(d, seed + 700, 2.0);
+    compute_kinematics(m, d);
+    clear_external_wrenches(d);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int i = 0; i < kNumSegments; ++i)
+      add_wrench(d, i, 80.0 * Vec3(u(rng), u(rng), u(rng)), 6.0 * Vec3(u(rng), u(rng), u(rng)));
+    const Vec3 g(0.7, -0.4, -kStandardGravity);
+    VecV vdot;
+    for (int k = 0; k < kNv; ++k) vdot[k] = 3.0 * u(rng);
+    for (const bool zero : {true, false}) {
+      OccupantData ref = d;
+      VecV tau_ref, tau;
+      if (zero) {
+        reference_newton_euler<true>(m, ref, VecV::Zero(), g, tau_ref);
+        compute_bias_forces(m, d, g, tau);
+      } else {
+        reference_newton_euler<false>(m, ref, vdot, g, tau_ref);
+        compute_inverse_dynamics(m, d, vdot, g, tau);
+      }
+      for (int k = 0; k < kNv; ++k) {
+        ASSERT_EQ(tau[k], tau_ref[k]) << "seed " << seed << " dof " << k;
+        ++compared;
+      }
+      for (int i = 0; i < kNumSegments; ++i)
+        for (int r = 0; r < 6; ++r) {
+          ASSERT_EQ(d.scratch_force[i][r], ref.scratch_force[i][r]) << "seed " << seed << " segment " << i;
+          ASSERT_EQ(d.scratch_acc[i][r], ref.scratch_acc[i][r]) << "seed " << seed << " segment " << i;
+        }
+      EXPECT_GT(tau.norm(), 1.0);  // not vacuous
+    }
+  }
+  EXPECT_EQ(compared, 15 * 2 * kNv);
+}
+
+}  // namespace rnea_reference_test
+}  // namespace seatsim
