@@ -8,6 +8,14 @@
 #include "dynamics/joint_resistance.hpp"
 #include "dynamics/mass_matrix.hpp"
 
+// The packs here are GCC vectors of four doubles; in a build without -mavx GCC warns that passing
+// them by value would change the ABI (-Wpsabi). Every such function is file-local and inlined, so
+// no ABI is involved. (Pushed and popped: the unity build shares this translation unit.)
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 namespace seatsim {
 
 namespace {
@@ -318,3 +326,7 @@ void compute_forward_dynamics(const OccupantModel& model, OccupantData& d, const
 }
 
 }  // namespace seatsim
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif

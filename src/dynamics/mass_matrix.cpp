@@ -6,6 +6,14 @@
 #include "dynamics/spatial.hpp"
 #include "dynamics/subspace_dot.hpp"
 
+// The packs here are GCC vectors of four doubles; in a build without -mavx GCC warns that passing
+// them by value would change the ABI (-Wpsabi). Every such function is file-local and inlined, so
+// no ABI is involved. (Pushed and popped: the unity build shares this translation unit.)
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 namespace seatsim {
 
 namespace {
@@ -306,3 +314,7 @@ void compute_mass_matrix_upper(const OccupantModel& model, OccupantData& d, MatV
 }
 
 }  // namespace seatsim
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
