@@ -10,9 +10,10 @@
 
 // The packs here are GCC vectors of four doubles; in a build without -mavx GCC warns that passing
 // them by value would change the ABI (-Wpsabi). Every such function is file-local and inlined, so
-// no ABI is involved. (Pushed and popped: the unity build shares this translation unit.)
+// no ABI is involved. GCC emits the note when it generates code, at the end of the translation
+// unit, so the setting is not popped: it stays off for the rest of this unity file, whose other
+// sources pass no vector types.
 #if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
@@ -326,7 +327,3 @@ void compute_forward_dynamics(const OccupantModel& model, OccupantData& d, const
 }
 
 }  // namespace seatsim
-
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
