@@ -1,11 +1,21 @@
 #include "dynamics/forward_dynamics.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <utility>
 
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/joint_resistance.hpp"
 #include "dynamics/mass_matrix.hpp"
+
+// The packs here are GCC vectors of four doubles; in a build without -mavx GCC warns that passing
+// them by value would change the ABI (-Wpsabi). Every such function is file-local and inlined, so
+// no ABI is involved. GCC emits the note when it generates code, at the end of the translation
+// unit, so the setting is not popped: it stays off for the rest of this unity file, whose other
+// sources pass no vector types.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
 
 namespace seatsim {
 
@@ -73,35 +83,183 @@ constexpr bool ancestor_ranges_exact() {
 }
 static_assert(ancestor_ranges_exact(), "a DOF's ancestors do not form two contiguous ranges");
 
-// y[0..n) -= a x[0..n); y and x never overlap (different columns, or a column and the rhs).
-inline void axpy_minus(double* __restrict__ y, const double* __restrict__ x, double a, int n) {
-  for (int j = 0; j < n; ++j) y[j] -= a * x[j];
+// y[0..N) -= a x[0..N) with N a compile-time constant, four (then two, then one) elements per
+// operation: GCC's generic vectors, packed AVX where the build has it, SSE2 pairs otherwise. Each
+// element gets the one product and difference of the scalar loop (no FMA: -ffp-contract=off), so
+// the result is bit-for-bit that loop's. y and x never overlap (different columns, or a column
+// and the rhs). Loads and stores through memcpy: the columns are only 8-byte aligned.
+using Pack4 = double __attribute__((vector_size(32)));
+using Pack2 = double __attribute__((vector_size(16)));
+template <typename P>
+inline P load_pack(const double* p) {
+  P v;
+  std::memcpy(&v, p, sizeof(P));
+  return v;
+}
+template <typename P>
+inline void store_pack(double* p, const P& v) {
+  std::memcpy(p, &v, sizeof(P));
+}
+template <int N>
+inline void axpy_minus_fixed(double* __restrict__ y, const double* __restrict__ x, double a) {
+  if constexpr (N >= 4) {
+    const Pack4 av = {a, a, a, a};
+    store_pack(y, load_pack<Pack4>(y) - av * load_pack<Pack4>(x));
+    axpy_minus_fixed<N - 4>(y + 4, x + 4, a);
+  } else if constexpr (N >= 2) {
+    const Pack2 av = {a, a};
+    store_pack(y, load_pack<Pack2>(y) - av * load_pack<Pack2>(x));
+    axpy_minus_fixed<N - 2>(y + 2, x + 2, a);
+  } else if constexpr (N == 1) {
+    y[0] -= a * x[0];
+  }
+}
+// y[0..N) *= a, the same way.
+template <int N>
+inline void scale_fixed(double* y, double a) {
+  if constexpr (N >= 4) {
+    const Pack4 av = {a, a, a, a};
+    store_pack(y, load_pack<Pack4>(y) * av);
+    scale_fixed<N - 4>(y + 4, a);
+  } else if constexpr (N >= 2) {
+    const Pack2 av = {a, a};
+    store_pack(y, load_pack<Pack2>(y) * av);
+    scale_fixed<N - 2>(y + 2, a);
+  } else if constexpr (N == 1) {
+    y[0] *= a;
+  }
+}
+
+// y[0..N) = ((y - a2 x2) - a1 x1) - a0 x0: three consecutive axpy_minus_fixed on y in one pass
+// (the same three products and differences per element, in that order).
+template <int N>
+inline void axpy3_minus_fixed(double* __restrict__ y, const double* __restrict__ x2, double a2,
+                              const double* __restrict__ x1, double a1, const double* __restrict__ x0,
+                              double a0) {
+  if constexpr (N >= 4) {
+    const Pack4 b2 = {a2, a2, a2, a2}, b1 = {a1, a1, a1, a1}, b0 = {a0, a0, a0, a0};
+    store_pack(y, ((load_pack<Pack4>(y) - b2 * load_pack<Pack4>(x2)) - b1 * load_pack<Pack4>(x1)) -
+                      b0 * load_pack<Pack4>(x0));
+    axpy3_minus_fixed<N - 4>(y + 4, x2 + 4, a2, x1 + 4, a1, x0 + 4, a0);
+  } else if constexpr (N >= 2) {
+    const Pack2 b2 = {a2, a2}, b1 = {a1, a1}, b0 = {a0, a0};
+    store_pack(y, ((load_pack<Pack2>(y) - b2 * load_pack<Pack2>(x2)) - b1 * load_pack<Pack2>(x1)) -
+                      b0 * load_pack<Pack2>(x0));
+    axpy3_minus_fixed<N - 2>(y + 2, x2 + 2, a2, x1 + 2, a1, x0 + 2, a0);
+  } else if constexpr (N == 1) {
+    y[0] = ((y[0] - a2 * x2[0]) - a1 * x1[0]) - a0 * x0[0];
+  }
+}
+
+// Column I's update in step K: H(A(i) + i, i) -= L(K, i) L(K, A(i) + i), where A(i) + i is
+// A(K) up to i: rows [0, min(g, I + 1)) and, for I in the second range, [s, I].
+template <int K, int I>
+inline void factor_update_column(MatV& h) {
+  constexpr int g = kAncestors.g[K], s = kAncestors.s[K];
+  double* ck = &h(0, K);
+  double* ci = &h(0, I);
+  const double lki = ck[I];
+  if constexpr (I < g) {
+    axpy_minus_fixed<I + 1>(ci, ck, lki);
+  } else {
+    axpy_minus_fixed<g>(ci, ck, lki);
+    axpy_minus_fixed<I - s + 1>(ci + s, ck + s, lki);
+  }
+}
+// Columns First, First + 1, ... of step K.
+template <int K, int First, int... I>
+inline void factor_update_columns(MatV& h, std::integer_sequence<int, I...>) {
+  (factor_update_column<K, First + I>(h), ...);
 }
 
 // Step k of Featherstone 2008, Table 6.3 (LTL), with k a compile-time constant so every loop
-// bound is one and the compiler unrolls the whole factorisation. L(k, i) (k > i) is stored at
+// bound is one and the whole factorisation is straight-line code. L(k, i) (k > i) is stored at
 // (i, k): column k of the stored matrix holds L(k, A(k)) contiguously per range. Each element
-// receives the same operations in the same order as the textbook loop over parent links.
+// receives the same operations in the same order as the textbook loop over parent links (the
+// second range's columns, then the first's, ascending within each, as before: different columns,
+// so the order between them does not matter for any element).
 template <int K>
-inline void factor_step(MatV& h) {
+inline void factor_scale(MatV& h) {
   constexpr int g = kAncestors.g[K], s = kAncestors.s[K], e = kAncestors.e[K];
   double* ck = &h(0, K);
   ck[K] = std::sqrt(ck[K]);
   const double inv = 1.0 / ck[K];
-  for (int j = 0; j < g; ++j) ck[j] *= inv;
-  for (int j = s; j < e; ++j) ck[j] *= inv;
-  // H(A(i) + i, i) -= L(k, i) L(k, A(i) + i) for each ancestor i; A(i) + i = A(k) up to i.
-  for (int i = s; i < e; ++i) {
-    double* ci = &h(0, i);
-    axpy_minus(ci, ck, ck[i], g);
-    axpy_minus(ci + s, ck + s, ck[i], i - s + 1);
+  scale_fixed<g>(ck, inv);
+  scale_fixed<e - s>(ck + s, inv);
+}
+template <int K>
+inline void factor_step(MatV& h) {
+  constexpr int g = kAncestors.g[K], s = kAncestors.s[K], e = kAncestors.e[K];
+  factor_scale<K>(h);
+  factor_update_columns<K, s>(h, std::make_integer_sequence<int, e - s>{});
+  factor_update_columns<K, 0>(h, std::make_integer_sequence<int, g>{});
+}
+
+// Column I (a common ancestor of K0, K0 + 1, K0 + 2) updated by the three steps K0 + 2, K0 + 1,
+// K0 in one pass: rows A(K0) up to I, the same for all three (A(K0 + 1) = A(K0) + {K0}, ...).
+template <int K0, int I>
+inline void factor_update_column3(MatV& h) {
+  constexpr int g = kAncestors.g[K0], s = kAncestors.s[K0];
+  const double* c2 = &h(0, K0 + 2);
+  const double* c1 = &h(0, K0 + 1);
+  const double* c0 = &h(0, K0);
+  double* ci = &h(0, I);
+  if constexpr (I < g) {
+    axpy3_minus_fixed<I + 1>(ci, c2, c2[I], c1, c1[I], c0, c0[I]);
+  } else {
+    axpy3_minus_fixed<g>(ci, c2, c2[I], c1, c1[I], c0, c0[I]);
+    axpy3_minus_fixed<I - s + 1>(ci + s, c2 + s, c2[I], c1 + s, c1[I], c0 + s, c0[I]);
   }
-  for (int i = 0; i < g; ++i) axpy_minus(&h(0, i), ck, ck[i], i + 1);
+}
+template <int K0, int First, int... I>
+inline void factor_update_columns3(MatV& h, std::integer_sequence<int, I...>) {
+  (factor_update_column3<K0, First + I>(h), ...);
+}
+
+// The three steps of a ball joint's DOFs K0 < K0 + 1 < K0 + 2 (a chain: each the parent of the
+// next), reordered by column, never within one: step K0 + 2 on columns K0 + 1 and K0, step K0 + 1
+// on column K0, then the common ancestors' columns take the three steps' updates fused
+// (factor_update_column3). Every element receives the same operations in the same order as in
+// three factor_steps.
+template <int K0>
+inline void factor_joint3(MatV& h) {
+  static_assert(kDofParent[K0 + 1] == K0 && kDofParent[K0 + 2] == K0 + 1, "a 3-DOF chain");
+  constexpr int g = kAncestors.g[K0], s = kAncestors.s[K0], e = kAncestors.e[K0];
+  factor_scale<K0 + 2>(h);
+  factor_update_column<K0 + 2, K0 + 1>(h);
+  factor_update_column<K0 + 2, K0>(h);
+  factor_scale<K0 + 1>(h);
+  factor_update_column<K0 + 1, K0>(h);
+  factor_scale<K0>(h);
+  factor_update_columns3<K0, s>(h, std::make_integer_sequence<int, e - s>{});
+  factor_update_columns3<K0, 0>(h, std::make_integer_sequence<int, g>{});
+}
+
+// DOF K is the last of a ball joint (or the pelvis's rotation or translation triple): the
+// fused three steps; the first or middle of one: nothing (done with the last); else one step.
+constexpr bool is_triple_last(int k) {
+  for (int i = 0; i < kNumSegments; ++i) {
+    const SegmentLayout& L = kSegmentLayout[i];
+    if (L.nv == 3 && k == L.v_index + 2) return true;
+    if (L.nv == 6 && (k == L.v_index + 2 || k == L.v_index + 5)) return true;
+  }
+  return false;
+}
+constexpr bool in_triple(int k) {
+  return is_triple_last(k) || (k + 1 < kNv && is_triple_last(k + 1)) || (k + 2 < kNv && is_triple_last(k + 2));
+}
+template <int K>
+inline void factor_dof(MatV& h) {
+  if constexpr (is_triple_last(K)) {
+    factor_joint3<K - 2>(h);
+  } else if constexpr (!in_triple(K)) {
+    factor_step<K>(h);
+  }
 }
 
 template <int... J>
 inline void factor_all(MatV& h, std::integer_sequence<int, J...>) {
-  (factor_step<kNv - 1 - J>(h), ...);  // k = n-1 down to 0
+  (factor_dof<kNv - 1 - J>(h), ...);  // k = n-1 down to 0
 }
 }  // namespace
 
@@ -115,8 +273,8 @@ inline void solve_lt_step(const MatV& l, VecV& x) {
   const double* ci = &l(0, I);
   x[I] /= ci[I];
   const double xi = x[I];
-  axpy_minus(x.data(), ci, xi, g);
-  axpy_minus(x.data() + s, ci + s, xi, e - s);
+  axpy_minus_fixed<g>(x.data(), ci, xi);
+  axpy_minus_fixed<e - s>(x.data() + s, ci + s, xi);
 }
 // x = L^-1 x for DOF I (ascending I), ancestors nearest first (descending index), the order of
 // the parent-link walk.
@@ -153,7 +311,11 @@ void compute_forward_dynamics(const OccupantModel& model, OccupantData& d, const
   // Solve A vdot = R - bias. A locked DOF gets a unit row and column and zero force, so its vdot
   // is 0 and the free DOFs see only their own block of A.
   d.vdot = d.joint_resistance - d.bias;
-  for (int k = 0; k < kNv; ++k) {
+  // Usually nothing is locked: one pass over the 29 flags (which the compiler can OR in wide
+  // words) instead of a test and branch per DOF.
+  bool any_locked = false;
+  for (const bool l : model.locked) any_locked |= l;
+  for (int k = 0; any_locked && k < kNv; ++k) {
     if (!model.locked[k]) continue;
     d.factor.row(k).setZero();
     d.factor.col(k).setZero();
