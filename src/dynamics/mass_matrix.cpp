@@ -6,12 +6,14 @@
 #include "dynamics/spatial.hpp"
 #include "dynamics/subspace_dot.hpp"
 
-// The packs here are GCC vectors of four doubles; in a build without -mavx GCC warns that passing
-// them by value would change the ABI (-Wpsabi). Every such function is file-local and inlined, so
-// no ABI is involved. GCC emits the note when it generates code, at the end of the translation
-// unit, so the setting is not popped: it stays off for the rest of this unity file, whose other
-// sources pass no vector types.
-#if defined(__GNUC__) && !defined(__clang__)
+// The packs here are GCC vectors of four doubles; in a build without -mavx GCC and clang warn that
+// passing them by value would change the ABI (-Wpsabi). Every such function is file-local and
+// inlined, so no ABI is involved. GCC emits the note when it generates code, at the end of the
+// translation unit, so the setting is not popped: it stays off for the rest of this unity file,
+// whose other sources pass no vector types.
+#if defined(__clang__)
+#pragma clang diagnostic ignored "-Wpsabi"
+#elif defined(__GNUC__)
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 

@@ -13,6 +13,16 @@
 #include <emmintrin.h>
 #endif
 
+// The four-lane packs are GCC vectors of four doubles; in a build without -mavx GCC and clang warn
+// that passing them by value would change the ABI (-Wpsabi). Every such function is file-local and
+// inlined, so no ABI is involved (as in dynamics/forward_dynamics.cpp). Not popped: GCC emits the
+// note at the end of the translation unit.
+#if defined(__clang__)
+#pragma clang diagnostic ignored "-Wpsabi"
+#elif defined(__GNUC__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 namespace seatsim {
 namespace {
 
