@@ -355,6 +355,11 @@ IntegratorSettings settle_settings(const Model& m) {
   return s;
 }
 
+long settle_evaluation_budget(const Model& m) {
+  // Dormand-Prince's 6 calls per step at h_max over the settle, and a margin for its start.
+  return 6 * static_cast<long>(std::ceil(m.settle_time / integrator_settings(m).h_max)) + 100;
+}
+
 RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunOutput out;
@@ -391,7 +396,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
     // the test seat with a 12 kg stroking pan on its absorber's elastic onset) holds it at
     // small steps. Over budget, or failed, the settle starts again from the same state with the
     // crash's integrator and tolerances, as it was integrated before RKC.
-    const long budget = 6 * static_cast<long>(std::ceil(m.settle_time / settings.h_max)) + 100;
+    const long budget = settle_evaluation_budget(m);
     const SimData d_start = d;
     SettleObserver so{opt, d, d.evaluations + budget};
     IntegratorSettings ss = settle_settings(m);

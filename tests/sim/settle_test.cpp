@@ -3,8 +3,6 @@
 // horizontal pan and floor (frictionless vertical back) sum to the occupant's weight m g.
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include "io/case.hpp"
 #include "sim/compile_case.hpp"
 #include "sim/run.hpp"
@@ -82,7 +80,7 @@ TEST(InitialPosition, SettleUsesChebyshevWithinItsBudgetAndCarriesTheWeight) {
   const auto& st = out.summary["settling"];
   EXPECT_EQ(st["method"], "chebyshev_rkc");
   EXPECT_FALSE(st.contains("abandoned_chebyshev_rkc_evaluations"));
-  const long budget = 6 * static_cast<long>(std::ceil(m.settle_time / integrator_settings(m).h_max)) + 100;
+  const long budget = settle_evaluation_budget(m);
   EXPECT_LT(st["rhs_evaluations"].get<long>(), budget / 3);
 }
 
@@ -99,7 +97,7 @@ TEST(InitialPosition, OverBudgetSettleStartsAgainWithDormandPrince) {
   ASSERT_TRUE(st.contains("abandoned_chebyshev_rkc_evaluations"));
   EXPECT_NE(st["abandoned_chebyshev_rkc_status"].get<std::string>().find("over its budget"), std::string::npos)
       << st["abandoned_chebyshev_rkc_status"];
-  const long budget = 6 * static_cast<long>(std::ceil(m.settle_time / integrator_settings(m).h_max)) + 100;
+  const long budget = settle_evaluation_budget(m);
   EXPECT_GT(st["abandoned_chebyshev_rkc_evaluations"].get<long>(), budget) << st.dump();
   const double weight = total_mass(m.occupant) * kStandardGravity;
   const auto& t = out.channels;
