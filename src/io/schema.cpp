@@ -110,7 +110,7 @@ Field simulation_section() {
                   {
                       positive(quantity("relative", dim::kNone, "1e-6", "Relative tolerance.")),
                       positive(quantity("absolute", dim::kNone, "1e-8",
-                                        "Absolute tolerance (SI units of each state component).")),
+                                        "Absolute tolerance of each state in its SI unit (m, rad); the velocity states use it over 10 ms (absolute / 0.01 s, in m/s and rad/s), the belt slides 100 x it.")),
                   }),
           choice("output_units", {"SI", "English"}, "SI",
                  "Unit system of the printed summary table; files always carry the unit in each name."),

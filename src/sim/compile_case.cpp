@@ -107,6 +107,10 @@ Model compile_model(const Case& c) {
   m.rule = c.text("injury.rule");
   validate_model(c, m);
   m.assumptions.push_back({"run.instability_bounds", "", kInstabilityAssumption});
+  m.assumptions.push_back({"run.velocity_tolerance", "absolute tolerance / 10 ms",
+                           "numerical choice: the velocity states' absolute tolerance is the positions' over 10 ms, "
+                           "the crash's shortest load time scale, so a velocity error is weighed by the position "
+                           "error it makes; cami-sled's peaks stay within 1 % on tightening tenfold (docs/validation.md)"});
   if (m.settle_time > 0.0)
     m.assumptions.push_back({"run.settle_integrator", "chebyshev_rkc, tolerances x 300, h_max 20 ms",
                              "numerical choice: the settle keeps only its end state (the equilibrium), so it is "

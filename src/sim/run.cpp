@@ -324,12 +324,24 @@ IntegratorSettings integrator_settings(const Model& m) {
   // the error norm in ~85 % of the rejected steps. 1 um of belt position is far below the mm a
   // belt load depends on; cami-sled's peaks move <= 1 % with it (tau = 0.1 ms), the steps drop 3x
   // (docs/validation.md, Numerical convergence).
+  s.atol_components.assign(kStateSize, s.atol);
   if (m.has_restraint && m.restraint.integrated_sliding) {
     constexpr double kSlideAtolFactor = 100.0;
-    s.atol_components.assign(kStateSize, s.atol);
     for (int i = 0; i < kRestraintSlideSize; ++i)
       s.atol_components[static_cast<std::size_t>(kRestraintStateOffset + i)] = kSlideAtolFactor * s.atol;
   }
+  // Velocity states (the occupant's v, the absorber's stroke rate): absolute tolerance atol / T_v,
+  // T_v = 10 ms, i.e. 1e-6 m/s and rad/s at the default 1e-8. A velocity error dv persisting over
+  // T_v moves a position by dv T_v, so the test weighs both alike over the crash's shortest load
+  // time scale (belt and cushion loads, a head strike, rise over ~10 ms). One atol for every state
+  // in its own SI unit held a joint rate passing through zero to 1e-8 rad/s: on cami-sled the
+  // largest term of the error norm was a joint rate (lumbar, lower neck, elbow, hip) in nearly
+  // every step. With T_v the crash takes 4885 calls instead of 7507, every summary peak is within
+  // 0.6 % of a 1e-8 run and within 1 % on tightening tenfold (docs/validation.md, Numerical
+  // convergence); 1 ms (1000 x atol) gains little more (4399 calls).
+  constexpr double kVelocityToleranceTime = 0.01;  // s
+  for (int i = 0; i < kNv; ++i) s.atol_components[static_cast<std::size_t>(kNq + i)] = s.atol / kVelocityToleranceTime;
+  s.atol_components[static_cast<std::size_t>(kSeatStateOffset + 1)] = s.atol / kVelocityToleranceTime;
   return s;
 }
 

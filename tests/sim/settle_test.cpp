@@ -71,7 +71,7 @@ TEST(InitialPosition, PitchedAircraftStartsWithTheOccupantInItsSeat) {
 // The settle runs Runge-Kutta-Chebyshev (settle_settings) within a budget of what Dormand-Prince
 // would spend at h_max. Independent answers: the same static equilibrium as above, reached in a
 // fraction of the old settle's calls (1 s at h_max 0.5 ms was ~12 000 calls); and a settle whose
-// tolerances make RKC exceed the budget (rtol 1e-10: a second-order method needs tiny steps there)
+// tolerances make RKC exceed the budget (rtol 1e-11: a second-order method needs tiny steps there)
 // starts again with Dormand-Prince, which also carries the weight.
 TEST(InitialPosition, SettleUsesChebyshevWithinItsBudgetAndCarriesTheWeight) {
   const Model m = compile_model(parse_case(kCase, "settle.yaml"));
@@ -87,7 +87,7 @@ TEST(InitialPosition, SettleUsesChebyshevWithinItsBudgetAndCarriesTheWeight) {
 TEST(InitialPosition, OverBudgetSettleStartsAgainWithDormandPrince) {
   std::string text = kCase;
   text.replace(text.find("integrator: dormand_prince}"), 27,
-               "integrator: dormand_prince, tolerance: {relative: 1e-10, absolute: 1e-12}}");
+               "integrator: dormand_prince, tolerance: {relative: 1e-11, absolute: 1e-13}}");
   text.replace(text.find("settle_time: 1.0 s"), 18, "settle_time: 0.3 s");
   const Model m = compile_model(parse_case(text, "settle.yaml"));
   const RunOutput out = run_simulation(m);
