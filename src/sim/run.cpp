@@ -17,6 +17,7 @@
 #include "report/write_report.hpp"
 #include "sim/instability.hpp"
 #include "sim/record.hpp"
+#include "sim/settle.hpp"
 #include "sim/step.hpp"
 #include "version.hpp"
 
@@ -249,22 +250,6 @@ struct Recorder {
   }
 };
 
-// Stops the settle on an interrupt, or once it has used more evaluations than `budget_end`.
-struct SettleObserver {
-  const RunOptions& opt;
-  const SimData& d;
-  long budget_end = std::numeric_limits<long>::max();
-  bool over_budget = false;
-  template <class View>
-  bool on_step(const View&) {
-    if (d.evaluations > budget_end) {
-      over_budget = true;
-      return false;
-    }
-    return !(opt.interrupt && opt.interrupt->load() != 0);
-  }
-};
-
 // A channel J211-filtered at `cfc`: compute_injury's own filtered series where it used that class
 // (the same input, dt and class, so the same numbers), else filtered here.
 struct FilteredSource {
@@ -345,33 +330,6 @@ IntegratorSettings integrator_settings(const Model& m) {
   return s;
 }
 
-IntegratorSettings settle_settings(const Model& m) {
-  IntegratorSettings s = integrator_settings(m);
-  // Only the settle's end state is kept: the equilibrium its drag brings the occupant to. Its
-  // stiffest modes are real (joint damping and the slope of the joint friction's tanh at rest:
-  // up to ~6e3 1/s on cami-sled, its oscillatory ones below 130 1/s), which held Dormand-Prince at
-  // h ~ 0.5 ms for the whole 0.2 s (2587 calls, 14 % of the run). RKC's stability interval grows
-  // with its stage count, so the step follows accuracy; and since the path is not an output, the
-  // tolerances are 300x the crash's: every summary peak of the example cases moves by < 1 % (2 %
-  // for fe-seat-example's lateral Brinkley DR; the chaotic left-femur dips aside), cami-sled
-  // settles in 555 calls (docs/integrators.md). 1000x left the test seat's 12 kg stroking pan
-  // vibrating on its absorber's onset at 0.53 % of its load after t = 0 (0.06 % at 300x).
-  constexpr double kSettleToleranceFactor = 300.0;
-  constexpr double kSettleMaxStep = 0.02;  // s: 10 steps at least over the default 0.2 s settle
-  s.method = IntegrationMethod::chebyshev_rkc;
-  s.h_max = std::max(s.h_max, kSettleMaxStep);
-  s.rtol *= kSettleToleranceFactor;
-  s.atol *= kSettleToleranceFactor;
-  for (double& a : s.atol_components) a *= kSettleToleranceFactor;
-  for (double& r : s.rtol_components) r *= kSettleToleranceFactor;
-  return s;
-}
-
-long settle_evaluation_budget(const Model& m) {
-  // Dormand-Prince's 6 calls per step at h_max over the settle, and a margin for its start.
-  return 6 * static_cast<long>(std::ceil(m.settle_time / integrator_settings(m).h_max)) + 100;
-}
-
 RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunOutput out;
@@ -399,52 +357,14 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   // cushions and floor in the aircraft at rest at its t = 0 attitude (a damped settle).
   SimState y = pack_state(d.occupant);
   if (m.settle_time > 0.0) {
-    d.crash_active = false;
-    d.t_last_accept = -m.settle_time;
-    SimSystem sys{m, d};
-    SimState y_end;
-    // RKC first, with a budget of what Dormand-Prince would spend at h_max throughout. RKC is
-    // for stiff modes that are real; a stiff oscillatory one (a light mass on a stiff spring:
-    // the test seat with a 12 kg stroking pan on its absorber's elastic onset) holds it at
-    // small steps. Over budget, or failed, the settle starts again from the same state with the
-    // crash's integrator and tolerances, as it was integrated before RKC.
-    const long budget = settle_evaluation_budget(m);
-    const SimData d_start = d;
-    SettleObserver so{opt, d, d.evaluations + budget};
-    IntegratorSettings ss = settle_settings(m);
-    IntegrationResult r = integrate(sys, ss, -m.settle_time, y, 0.0, so, y_end);
-    const bool interrupted = opt.interrupt && opt.interrupt->load() != 0;
-    long rkc_evaluations = 0;
-    std::string rkc_outcome;
-    if (!interrupted && r.status != IntegrationStatus::completed) {
-      rkc_evaluations = d.evaluations - d_start.evaluations;
-      rkc_outcome = so.over_budget ? fmt::format("over its budget of {} evaluations at t = {:.6g} s", budget, r.t_reached)
-                                   : r.message;
-      d = d_start;
-      d.evaluations += rkc_evaluations;  // spent, if abandoned
-      so.budget_end = std::numeric_limits<long>::max();
-      so.over_budget = false;
-      ss = settings;
-      r = integrate(sys, ss, -m.settle_time, y, 0.0, so, y_end);
-    }
-    settle_json = {{"time_s", m.settle_time},
-                   {"method", to_string(ss.method)},
-                   {"steps", r.steps},
-                   {"rejected_steps", r.rejected_steps},
-                   {"rhs_evaluations", r.rhs_evaluations},
-                   {"status", r.message}};
-    if (rkc_evaluations > 0) {
-      settle_json["abandoned_chebyshev_rkc_evaluations"] = rkc_evaluations;
-      settle_json["abandoned_chebyshev_rkc_status"] = rkc_outcome;
-    }
-    if (r.status != IntegrationStatus::completed) {
-      out.status = (r.status == IntegrationStatus::stopped) ? RunStatus::interrupted : RunStatus::failed;
-      out.failure = "while settling the occupant into the seat: " + r.message;
-      if (r.status != IntegrationStatus::stopped) out.failure += "; " + describe_stiffest_dof(m, d, r.t_reached, y_end);
+    SettleOutcome settled = settle_occupant(m, d, y, opt.interrupt);
+    if (!settled.completed) {
+      out.status = settled.interrupted ? RunStatus::interrupted : RunStatus::failed;
+      out.failure = settled.failure;
       if (opt.interrupt) out.interrupt_signal = opt.interrupt->load();
     }
-    y = y_end;
-    settle_json["residual_speed_m_s"] = y.segment<kNv>(kNq).head<3>().norm();
+    y = settled.y;
+    settle_json = std::move(settled.summary);
   }
   const auto wall_settled = std::chrono::steady_clock::now();
   invalidate_evaluation(d);  // d.occupant is set here outside evaluate_step

@@ -45,15 +45,6 @@ RunOutput run_simulation(const Model& model, const RunOptions& options = {});
 // are states of this problem. run_simulation uses them for the crash.
 IntegratorSettings integrator_settings(const Model& m);
 
-// The settle's (before t = 0): Runge-Kutta-Chebyshev with tolerances 300x the crash's and steps
-// up to 20 ms; only its end state, the equilibrium, is kept (run.cpp says why). run_simulation
-// falls back to integrator_settings(m) when RKC fails or needs more calls than Dormand-Prince would.
-IntegratorSettings settle_settings(const Model& m);
-
-// Evaluations the settle may spend with settle_settings before it starts again with
-// integrator_settings: what Dormand-Prince would spend at h_max throughout.
-long settle_evaluation_budget(const Model& m);
-
 // The seated initial position alone, as `seatsim show` prints it: the same procedure as a run
 // (settle under gravity, fit the belts), stopped one output interval after t = 0. Returns the
 // summary's "settling" and "initial_position" objects (or "failure" when settling failed).

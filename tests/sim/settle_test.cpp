@@ -6,6 +6,7 @@
 #include "io/case.hpp"
 #include "sim/compile_case.hpp"
 #include "sim/run.hpp"
+#include "sim/settle.hpp"
 
 namespace seatsim {
 namespace settle_test {}  // file-local (a named namespace: the tests build as a unity build)
