@@ -76,6 +76,11 @@ if(SEATSIM_USE_AVX)
   set(SEATSIM_ISA "avx")
 else()
   set(SEATSIM_ISA "baseline")
+  # The four-wide packs (dynamics/, restraint/belt_wrap.cpp) are file-local types passed by value
+  # between file-local functions, so the ABI note -Wpsabi gives without AVX concerns no interface;
+  # GCC 12 reports it for a returned pack without a location, where the files' pragmas cannot
+  # reach it (the clang build honours the pragmas).
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 endif()
 message(STATUS "seatsim instruction set: ${SEATSIM_ISA}")
 if(SEATSIM_SANITIZE)
