@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "io/shortest_double_pow10.hpp"
+
 namespace seatsim {
 namespace shortest_double {
 
@@ -98,6 +100,196 @@ inline void copy24(char* dst, const char* src) {
 
 }  // namespace shortest_double
 
+// Dragonbox (Junekey Jeon, "Dragonbox: A New Floating-Point Binary-to-Decimal Conversion
+// Algorithm", 2020; https://github.com/jk-jeon/dragonbox) for binary64, as fmt 9 implements it
+// (fmt/format-inl.h dragonbox::to_decimal<double>, MIT licence), with the full table of 10^k
+// (shortest_double_pow10.hpp) where fmt's default build recovers each entry from one in 27 with
+// two more 128-bit products: the same shortest, closest digits (tests/io/shortest_double_test
+// compares them with fmt's over every binary exponent), some 55 instructions fewer a number.
+namespace shortest_double {
+
+__extension__ typedef unsigned __int128 U128;
+
+struct Decimal {
+  std::uint64_t significand;
+  int exponent;
+};
+
+inline std::uint64_t umul128_upper64(std::uint64_t x, std::uint64_t y) {
+  return static_cast<std::uint64_t>((static_cast<U128>(x) * y) >> 64);
+}
+// Upper 128 bits of the 192-bit product x * c.
+inline U128 umul192_upper128(std::uint64_t x, const Pow10Significand& c) {
+  U128 r = static_cast<U128>(x) * c.high;
+  r += umul128_upper64(x, c.low);
+  return r;
+}
+// Lower 128 bits of the 192-bit product x * c.
+inline U128 umul192_lower128(std::uint64_t x, const Pow10Significand& c) {
+  const std::uint64_t high = x * c.high;
+  const U128 high_low = static_cast<U128>(x) * c.low;
+  return (static_cast<U128>(high + static_cast<std::uint64_t>(high_low >> 64)) << 64) |
+         static_cast<std::uint64_t>(high_low);
+}
+inline std::uint64_t high64(U128 v) { return static_cast<std::uint64_t>(v >> 64); }
+inline std::uint64_t low64(U128 v) { return static_cast<std::uint64_t>(v); }
+
+// floor(log10(2^e)), floor(log2(10^e)), floor(log10(2^e) - log10(4/3)) (Dragonbox §6.1); C++20
+// shifts negative numbers arithmetically.
+inline int floor_log10_pow2(int e) { return (e * 315653) >> 20; }
+inline int floor_log2_pow10(int e) { return (e * 1741647) >> 19; }
+inline int floor_log10_pow2_minus_log10_4_over_3(int e) { return (e * 631305 - 261663) >> 21; }
+
+inline const Pow10Significand& cached_power(int k) { return kPow10Significands[k - kPow10MinK]; }
+
+constexpr int kSignificandBits = 52;
+constexpr int kKappa = 2;
+constexpr std::uint32_t kBigDivisor = 1000, kSmallDivisor = 100;
+
+// Parity and integrality of the fractional part of two_f * 10^k * 2^beta (the x and y checks).
+struct MulParity {
+  bool parity, is_integer;
+};
+inline MulParity compute_mul_parity(std::uint64_t two_f, const Pow10Significand& cache, int beta) {
+  const U128 r = umul192_lower128(two_f, cache);
+  return {((high64(r) >> (64 - beta)) & 1) != 0, ((high64(r) << beta) | (low64(r) >> (64 - beta))) == 0};
+}
+
+// Strips the trailing decimal zeros of n (n != 0), returning their count (fmt's method:
+// divisibility by 10^8 first, then by 100 and 10 through modular inverses of 5).
+inline int remove_trailing_zeros(std::uint64_t& n) {
+  constexpr std::uint64_t kMagic = 12379400392853802749ull;  // ceil(2^90 / 10^8)
+  const U128 nm = static_cast<U128>(n) * kMagic;
+  if ((high64(nm) & ((std::uint64_t{1} << (90 - 64)) - 1)) == 0 && low64(nm) < kMagic) {
+    auto n32 = static_cast<std::uint32_t>(high64(nm) >> (90 - 64));
+    constexpr std::uint32_t kInv5 = 0xcccccccd, kInv25 = kInv5 * kInv5;
+    int s = 8;
+    for (;;) {
+      const std::uint32_t q = std::rotr(n32 * kInv25, 2);
+      if (q > 0xffffffffu / 100) break;
+      n32 = q;
+      s += 2;
+    }
+    const std::uint32_t q = std::rotr(n32 * kInv5, 1);
+    if (q <= 0xffffffffu / 10) {
+      n32 = q;
+      s |= 1;
+    }
+    n = n32;
+    return s;
+  }
+  constexpr std::uint64_t kInv5 = 0xcccccccccccccccd, kInv25 = kInv5 * kInv5;
+  int s = 0;
+  for (;;) {
+    const std::uint64_t q = std::rotr(n * kInv25, 2);
+    if (q > ~std::uint64_t{0} / 100) break;
+    n = q;
+    s += 2;
+  }
+  const std::uint64_t q = std::rotr(n * kInv5, 1);
+  if (q <= ~std::uint64_t{0} / 10) {
+    n = q;
+    s |= 1;
+  }
+  return s;
+}
+
+// A power of two (significand bits zero): the interval below is half the one above.
+inline Decimal shorter_interval_case(int exponent) {
+  Decimal ret;
+  const int minus_k = floor_log10_pow2_minus_log10_4_over_3(exponent);
+  const int beta = exponent + floor_log2_pow10(-minus_k);
+  const Pow10Significand& cache = cached_power(-minus_k);
+  std::uint64_t xi = (cache.high - (cache.high >> (kSignificandBits + 2))) >> (64 - kSignificandBits - 1 - beta);
+  const std::uint64_t zi = (cache.high + (cache.high >> (kSignificandBits + 1))) >> (64 - kSignificandBits - 1 - beta);
+  if (!(exponent >= 2 && exponent <= 3)) ++xi;  // the left endpoint is an integer only there
+  ret.significand = zi / 10;
+  if (ret.significand * 10 >= xi) {
+    ret.exponent = minus_k + 1;
+    ret.exponent += remove_trailing_zeros(ret.significand);
+    return ret;
+  }
+  ret.significand = ((cache.high >> (64 - kSignificandBits - 2 - beta)) + 1) / 2;
+  ret.exponent = minus_k;
+  if (exponent == -77) {  // a tie: to even
+    ret.significand = ret.significand % 2 == 0 ? ret.significand : ret.significand - 1;
+  } else if (ret.significand < xi) {
+    ++ret.significand;
+  }
+  return ret;
+}
+
+// The shortest decimal significand and exponent of a positive finite x (x = significand * 10^exponent).
+inline Decimal to_decimal(double x) {
+  const std::uint64_t br = std::bit_cast<std::uint64_t>(x);
+  constexpr std::uint64_t kSignificandMask = (std::uint64_t{1} << kSignificandBits) - 1;
+  std::uint64_t significand = br & kSignificandMask;
+  int exponent = static_cast<int>((br >> kSignificandBits) & 0x7ff);
+  if (exponent != 0) {
+    exponent -= 1023 + kSignificandBits;
+    if (significand == 0) return shorter_interval_case(exponent);
+    significand |= std::uint64_t{1} << kSignificandBits;
+  } else {
+    if (significand == 0) return {0, 0};
+    exponent = -1021 - kSignificandBits - 1;  // subnormal: the interval is regular
+  }
+  const bool include_endpoints = significand % 2 == 0;
+  const int minus_k = floor_log10_pow2(exponent) - kKappa;
+  const Pow10Significand& cache = cached_power(-minus_k);
+  const int beta = exponent + floor_log2_pow10(-minus_k);
+  const auto deltai = static_cast<std::uint32_t>(cache.high >> (64 - 1 - beta));
+  const std::uint64_t two_fc = significand << 1;
+  const U128 z = umul192_upper128((two_fc | 1) << beta, cache);
+  const std::uint64_t z_result = high64(z);
+  const bool z_is_integer = low64(z) == 0;
+
+  // Step 2: the larger divisor (10^(kappa + 1)).
+  Decimal ret;
+  ret.significand = umul128_upper64(z_result, 2361183241434822607ull) >> 7;  // z / 1000
+  auto r = static_cast<std::uint32_t>(z_result - kBigDivisor * ret.significand);
+  bool small_divisor = false;
+  if (r < deltai) {
+    if (r == 0 && (z_is_integer & !include_endpoints)) {  // exclude the right endpoint
+      --ret.significand;
+      r = kBigDivisor;
+      small_divisor = true;
+    }
+  } else if (r > deltai) {
+    small_divisor = true;
+  } else {
+    const MulParity x_mul = compute_mul_parity(two_fc - 1, cache, beta);
+    if (!(x_mul.parity | (x_mul.is_integer & include_endpoints))) small_divisor = true;
+  }
+  if (!small_divisor) {
+    ret.exponent = minus_k + kKappa + 1;
+    ret.exponent += remove_trailing_zeros(ret.significand);
+    return ret;
+  }
+
+  // Step 3: the smaller divisor (10^kappa).
+  ret.significand *= 10;
+  ret.exponent = minus_k + kKappa;
+  std::uint32_t dist = r - (deltai / 2) + (kSmallDivisor / 2);
+  const bool approx_y_parity = ((dist ^ (kSmallDivisor / 2)) & 1) != 0;
+  // dist / 100 and whether it divides (magic 656 = 2^16 / 100 + 1).
+  dist *= 656;
+  const bool divisible = (dist & 0xffff) < 656;
+  dist >>= 16;
+  ret.significand += dist;
+  if (!divisible) return ret;
+  const MulParity y_mul = compute_mul_parity(two_fc, cache, beta);
+  if (y_mul.parity != approx_y_parity) --ret.significand;
+  else if (y_mul.is_integer & (ret.significand % 2 != 0)) --ret.significand;
+  return ret;
+}
+
+}  // namespace shortest_double
+
+Decimal64 shortest_decimal(double x) {
+  const shortest_double::Decimal d = shortest_double::to_decimal(x);
+  return {d.significand, d.exponent};
+}
+
 char* write_shortest_double(double x, char* out) {
   using shortest_double::copy24, shortest_double::count_digits, shortest_double::kDigitPairs,
       shortest_double::write_digits24;
@@ -109,7 +301,7 @@ char* write_shortest_double(double x, char* out) {
     *out = '0';
     return out + 1;
   }
-  const auto dec = fmt::detail::dragonbox::to_decimal(std::fabs(x));
+  const shortest_double::Decimal dec = shortest_double::to_decimal(std::fabs(x));
   const int size = count_digits(dec.significand);
   // The digits in a scratch buffer, with 24 readable bytes from their start for copy24.
   char scratch[48] = {};

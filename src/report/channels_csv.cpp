@@ -135,35 +135,43 @@ ChannelColumns parse_channels_csv(std::string_view csv, const std::string& sourc
   return t;
 }
 
-ChannelColumns channel_columns(const ChannelTable& table, const std::string& source) {
+void check_channel_table(const ChannelTable& table, const std::string& source) {
   // Line numbers of the messages are those of the file the table becomes: the header is line 1.
-  ChannelColumns t;
-  std::unordered_set<std::string> seen;
+  std::unordered_set<std::string_view> seen;
   std::size_t col = 1;  // byte column of the name in the header line, as the reader reports it
   for (const std::string& name : table.names) {
     if (!valid_name(name))
       throw ReportError(fmt::format("{}:1:{}: channel name '{}' is not an identifier [A-Za-z0-9_]", source, col, name));
     if (!seen.insert(name).second) throw ReportError(fmt::format("{}:1:{}: channel '{}' appears twice", source, col, name));
-    t.names.push_back(name);
     col += name.size() + 1;
   }
-  if (t.names.empty()) throw ReportError(fmt::format("{}: empty file, expected a header 'time_s,...'", source));
-  if (t.names.front() != "time_s")
-    throw ReportError(fmt::format("{}:1:1: first column is '{}', expected 'time_s'", source, t.names.front()));
-  const std::size_t n = t.names.size(), rows = table.rows();
+  if (table.names.empty()) throw ReportError(fmt::format("{}: empty file, expected a header 'time_s,...'", source));
+  if (table.names.front() != "time_s")
+    throw ReportError(fmt::format("{}:1:1: first column is '{}', expected 'time_s'", source, table.names.front()));
+  const std::size_t n = table.names.size(), rows = table.rows();
   if (rows == 0) throw ReportError(fmt::format("{}: no data rows after the header", source));
-  t.columns.assign(n, std::vector<double>(rows));
   double last_time = -INFINITY;
+  for (std::size_t r = 0; r < rows; ++r) {
+    const double v = table.values[r * n];
+    const double time = std::isnan(v) ? std::copysign(std::numeric_limits<double>::quiet_NaN(), v) : v;
+    if (!std::isfinite(time) || time < last_time)
+      throw ReportError(fmt::format("{}:{}:1: time_s is {} after {}, expected a finite, non-decreasing time", source,
+                                    r + 2, time, last_time));
+    last_time = time;
+  }
+}
+
+ChannelColumns channel_columns(const ChannelTable& table, const std::string& source) {
+  check_channel_table(table, source);
+  ChannelColumns t;
+  t.names = table.names;
+  const std::size_t n = t.names.size(), rows = table.rows();
+  t.columns.assign(n, std::vector<double>(rows));
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < n; ++c) {
       const double v = table.values[r * n + c];
       t.columns[c][r] = std::isnan(v) ? std::copysign(std::numeric_limits<double>::quiet_NaN(), v) : v;
     }
-    const double time = t.columns[0][r];
-    if (!std::isfinite(time) || time < last_time)
-      throw ReportError(fmt::format("{}:{}:1: time_s is {} after {}, expected a finite, non-decreasing time", source,
-                                    r + 2, time, last_time));
-    last_time = time;
   }
   return t;
 }

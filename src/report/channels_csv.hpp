@@ -33,6 +33,9 @@ ChannelColumns parse_channels_csv(std::string_view csv, const std::string& sourc
 // round-trip form; a NaN reads back as the quiet NaN of its sign), the same checks and messages.
 ChannelColumns channel_columns(const ChannelTable& table, const std::string& source);
 
+// The checks of channel_columns alone (the same messages), for a page packed from the table itself.
+void check_channel_table(const ChannelTable& table, const std::string& source);
+
 // Reads and parses a channels.csv file; throws ReportError when it cannot be read.
 ChannelColumns read_channels_csv(const std::filesystem::path& path);
 

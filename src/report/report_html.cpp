@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include "report/report_bundle.hpp"
 #include "report/rule_checks.hpp"
@@ -75,42 +76,110 @@ std::string json_for_script(const nlohmann::ordered_json& value) {
   return out;
 }
 
-std::string pack_channels_json(const ChannelColumns& table) {
-  const std::size_t rows = table.rows();
+namespace report_html {
+
+// Names the channels.csv reader accepts are identifiers: their JSON string is the name in quotes.
+bool plain_name(std::string_view name) {
+  for (char c : name)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  return true;
+}
+
+// The pack of `names.size()` columns of `rows` values, value(c, r) the double at row r of column c.
+template <class Value>
+std::string pack_channels(const std::vector<std::string>& names, std::size_t rows, const Value& value) {
   std::string out = "{\"rows\":" + std::to_string(rows) + ",\"columns\":[";
   // Every column's base64 (4/3 of its 4-byte floats) and its name, reserved at once.
-  std::size_t names = 0;
-  for (const std::string& name : table.names) names += name.size();
-  out.reserve(out.size() + table.names.size() * ((rows * 4 + 2) / 3 * 4 + 48) + names);
+  std::size_t name_bytes = 0;
+  for (const std::string& name : names) name_bytes += name.size();
+  out.reserve(out.size() + names.size() * ((rows * 4 + 2) / 3 * 4 + 48) + name_bytes);
   std::string bytes(rows * 4, '\0');
-  for (std::size_t c = 0; c < table.names.size(); ++c) {
-    const auto& col = table.columns[c];
+  for (std::size_t c = 0; c < names.size(); ++c) {
     if (c) out += ',';
     out += "{\"name\":";
-    out += nlohmann::json(table.names[c]).dump();
+    if (plain_name(names[c])) {
+      out += '"';
+      out += names[c];
+      out += '"';
+    } else {
+      out += nlohmann::json(names[c]).dump();
+    }
     out += ',';
     // A column constant (and finite) over the run is sent as one number.
-    const float first = static_cast<float>(col.front());
+    const float first = static_cast<float>(value(c, 0));
     bool constant = std::isfinite(first);
-    for (std::size_t r = 1; constant && r < rows; ++r) constant = static_cast<float>(col[r]) == first;
+    for (std::size_t r = 1; constant && r < rows; ++r) constant = static_cast<float>(value(c, r)) == first;
     if (constant) {
       out += "\"const\":";
       out += nlohmann::json(static_cast<double>(first)).dump();
       out += '}';
       continue;
     }
+    // Little-endian float32, as Float32Array reads it (x86 is little-endian: the float's bytes).
+    static_assert(std::endian::native == std::endian::little);
     for (std::size_t r = 0; r < rows; ++r) {
-      const auto u = std::bit_cast<std::uint32_t>(static_cast<float>(col[r]));
-      bytes[4 * r + 0] = static_cast<char>(u & 0xff);  // little-endian, as Float32Array reads it
-      bytes[4 * r + 1] = static_cast<char>((u >> 8) & 0xff);
-      bytes[4 * r + 2] = static_cast<char>((u >> 16) & 0xff);
-      bytes[4 * r + 3] = static_cast<char>((u >> 24) & 0xff);
+      const float f = static_cast<float>(value(c, r));
+      std::memcpy(bytes.data() + 4 * r, &f, 4);
     }
     out += "\"f32\":\"";
-    report_html::append_base64(out, bytes);
+    append_base64(out, bytes);
     out += "\"}";
   }
   out += "]}";
+  return out;
+}
+
+}  // namespace report_html
+
+std::string pack_channels_json(const ChannelColumns& table) {
+  return report_html::pack_channels(table.names, table.rows(),
+                                    [&](std::size_t c, std::size_t r) { return table.columns[c][r]; });
+}
+
+std::string pack_channels_json(const ChannelTable& table) {
+  const std::size_t n = table.names.size();
+  const double* v = table.values.data();
+  // A NaN as channel_columns gives it (the quiet NaN of its sign, as the CSV reads back).
+  return report_html::pack_channels(table.names, table.rows(), [&](std::size_t c, std::size_t r) {
+    const double x = v[r * n + c];
+    return std::isnan(x) ? std::copysign(std::numeric_limits<double>::quiet_NaN(), x) : x;
+  });
+}
+
+std::string json_text_for_script(std::string_view pretty) {
+  // Outside strings the indented text differs from the compact one only by its spaces and line
+  // ends; inside a string a quote is always escaped (\"), and a backslash escapes one character.
+  std::string out;
+  out.reserve(pretty.size());
+  const char* p = pretty.data();
+  const char* const end = p + pretty.size();
+  while (p < end) {
+    const char c = *p++;
+    if (c == ' ' || c == '\n') continue;
+    if (c != '"') {
+      out += c;
+      continue;
+    }
+    out += '"';
+    // Copy the string through its closing quote, '<' written as \u003c.
+    while (p < end) {
+      const char* run = p;
+      while (p < end && *p != '"' && *p != '\\' && *p != '<') ++p;
+      out.append(run, static_cast<std::size_t>(p - run));
+      if (p == end) break;
+      if (*p == '<') {
+        out += "\\u003c";
+        ++p;
+      } else if (*p == '\\') {
+        out += '\\';
+        if (++p < end) out += *p++;
+      } else {
+        out += '"';
+        ++p;
+        break;
+      }
+    }
+  }
   return out;
 }
 
@@ -130,41 +199,51 @@ std::string escape_html_text(std::string_view s) {
 }
 }  // namespace
 
-std::string assemble_report_html(const ReportInputs& in) {
-  std::string name = "report";
-  if (in.summary.contains("case") && in.summary.at("case").contains("name") && in.summary.at("case").at("name").is_string()) {
-    name = in.summary.at("case").at("name").get<std::string>();
+std::string report_case_name(const nlohmann::ordered_json& summary) {
+  if (summary.contains("case") && summary.at("case").contains("name") && summary.at("case").at("name").is_string()) {
+    return summary.at("case").at("name").get<std::string>();
   }
+  return "report";
+}
+
+void report_html_pieces(const ReportPageParts& page, const std::function<void(std::string_view)>& sink) {
   const std::string& js = report_bundle_js();
   const std::string& css = report_bundle_css();
-  const std::string channels = pack_channels_json(in.channels);
-  std::string html;
-  html.reserve(js.size() + css.size() + channels.size() + 65536);
-  html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-  html += "<meta name=\"generator\" content=\"seatsim report\">\n";
-  // Appended piece by piece: no temporary copy of the channel pack or the bundle.
-  html += "<title>seatsim &#8212; ";
-  html += escape_html_text(name);
-  html += "</title>\n<style>\n";
-  html += css;
-  html += "\n</style>\n</head>\n<body>\n";
-  html += "<div id=\"app\"><p>Loading the seatsim report&#8230;</p>"
-          "<noscript><p>This report draws its tables, plots and 3D view with JavaScript; "
-          "please allow scripts for this file.</p></noscript></div>\n";
-  html += "<script type=\"application/json\" id=\"seatsim-summary\">";
-  html += json_for_script(in.summary);
-  html += "</script>\n<script type=\"application/json\" id=\"seatsim-model\">";
-  html += json_for_script(in.model);
-  html += "</script>\n<script type=\"application/json\" id=\"seatsim-channels\">";
-  html += channels;
+  sink("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+       "<meta name=\"generator\" content=\"seatsim report\">\n"
+       "<title>seatsim &#8212; ");
+  sink(escape_html_text(page.case_name));
+  sink("</title>\n<style>\n");
+  sink(css);
+  sink("\n</style>\n</head>\n<body>\n"
+       "<div id=\"app\"><p>Loading the seatsim report&#8230;</p>"
+       "<noscript><p>This report draws its tables, plots and 3D view with JavaScript; "
+       "please allow scripts for this file.</p></noscript></div>\n"
+       "<script type=\"application/json\" id=\"seatsim-summary\">");
+  sink(page.summary_script);
+  sink("</script>\n<script type=\"application/json\" id=\"seatsim-model\">");
+  sink(page.model_script);
+  sink("</script>\n<script type=\"application/json\" id=\"seatsim-channels\">");
+  sink(page.channels_pack);
   // Limits the plots draw, from summary.json checks or seatsim's certification table
   // (report/rule_checks.hpp), so the page and the PNG plots show the same line.
-  html += "</script>\n<script type=\"application/json\" id=\"seatsim-limits\">";
-  html += json_for_script(plot_limits_json(in.summary));
-  html += "</script>\n<script>\n";
-  html += js;
-  html += "\n</script>\n</body>\n</html>\n";
+  sink("</script>\n<script type=\"application/json\" id=\"seatsim-limits\">");
+  sink(page.limits_script);
+  sink("</script>\n<script>\n");
+  sink(js);
+  sink("\n</script>\n</body>\n</html>\n");
+}
+
+std::string assemble_report_html(const ReportInputs& in) {
+  const std::string name = report_case_name(in.summary);
+  const std::string channels = pack_channels_json(in.channels);
+  const std::string summary = json_for_script(in.summary), model = json_for_script(in.model);
+  const std::string limits = json_for_script(plot_limits_json(in.summary));
+  std::string html;
+  html.reserve(report_bundle_js().size() + report_bundle_css().size() + channels.size() + summary.size() +
+               model.size() + 65536);
+  report_html_pieces({name, summary, model, channels, limits}, [&](std::string_view piece) { html += piece; });
   return html;
 }
 

@@ -37,4 +37,15 @@ ReportInputs report_inputs_from_run(const std::filesystem::path& dir, const Chan
                                     std::string_view summary_json, std::string_view model_json);
 ReportResult write_report(const std::filesystem::path& dir, const ReportInputs& in, FileSync sync = FileSync::durable);
 
+// The end of `seatsim run`: the page write_report(dir, report_inputs_from_run(dir, channels,
+// summary_json, model_json), sync) writes, byte for byte, with the same checks and messages, from
+// the run's objects and the text written from them (summary_json == summary.dump(2) + "\n", and
+// model_json likewise): the JSON is read back only when it holds a float that is not finite
+// (written as null), the channels are packed from the table without a column copy, and the page
+// is streamed into the file, never held whole.
+ReportResult write_run_report(const std::filesystem::path& dir, const ChannelTable& channels,
+                              const nlohmann::ordered_json& summary, std::string_view summary_json,
+                              const nlohmann::ordered_json& model, std::string_view model_json,
+                              FileSync sync = FileSync::durable);
+
 }  // namespace seatsim

@@ -632,8 +632,9 @@ void write_outputs(const RunOutput& out, const std::filesystem::path& dir) {
   write_file_atomic(dir / "summary.json", summary, sync);
   // report.html is drawn from what the three files hold, as `seatsim report DIR` draws it (the
   // same page, byte for byte), but from memory: reading channels.csv back cost more than writing
-  // it. A run that failed before its first row (while settling) has nothing to draw.
-  if (out.channels.rows() > 0) write_report(dir, report_inputs_from_run(dir, out.channels, summary, model), sync);
+  // it; and from the objects themselves, not the text read back (write_run_report). A run that
+  // failed before its first row (while settling) has nothing to draw.
+  if (out.channels.rows() > 0) write_run_report(dir, out.channels, out.summary, summary, out.model, model, sync);
   else std::filesystem::remove(dir / "report.html");  // never a previous run's report beside this summary
 }
 

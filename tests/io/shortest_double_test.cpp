@@ -111,6 +111,34 @@ TEST(ShortestDouble, RandomValuesOfARunsMagnitudes) {
   for (int i = 0; i <= 100000; ++i) ASSERT_TRUE(round_trips(i * 1e-5));
 }
 
+TEST(ShortestDouble, DigitsAreFmtsDragonboxOverEveryBinaryExponent) {
+  // shortest_decimal (Dragonbox with its own table of 10^k) against fmt's own to_decimal (the
+  // compressed table, each entry recovered from a neighbour): every biased exponent 0..2046, so
+  // every table entry in use, each with the significands that take the algorithm's branches
+  // (zero: the shorter interval of a power of two; one; all ones; odd/even neighbours) and
+  // random ones.
+  std::mt19937_64 rng(562);
+  int bad = 0;
+  auto check = [&](std::uint64_t bits) {
+    const double x = std::bit_cast<double>(bits);
+    if (x == 0.0) return;
+    const Decimal64 got = shortest_decimal(x);
+    const auto want = fmt::detail::dragonbox::to_decimal(x);
+    if (got.significand != want.significand || got.exponent != want.exponent) {
+      if (++bad <= 10) ADD_FAILURE() << "bits " << bits << ": " << got.significand << "e" << got.exponent << " vs fmt "
+                                    << want.significand << "e" << want.exponent;
+    }
+  };
+  for (std::uint64_t e = 0; e <= 2046; ++e) {
+    for (std::uint64_t m : {std::uint64_t{0}, std::uint64_t{1}, std::uint64_t{2}, (std::uint64_t{1} << 52) - 1,
+                            (std::uint64_t{1} << 51), (std::uint64_t{1} << 51) + 1})
+      check((e << 52) | m);
+    for (int i = 0; i < 200; ++i) check((e << 52) | (rng() & ((std::uint64_t{1} << 52) - 1)));
+  }
+  for (int i = 0; i < 2'000'000; ++i) check(rng() & 0x7fffffffffffffffull);
+  EXPECT_EQ(bad, 0);
+}
+
 TEST(ShortestDouble, EightDigitBlocksExhaustive) {
   // Every n < 10^8 against a decimal odometer counting alongside (the fixed-point method's claim).
   char got[8];
