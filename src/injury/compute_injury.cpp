@@ -68,6 +68,14 @@ std::optional<std::vector<double>> resultant_g(const ChannelSet& s, const Prepar
   return std::nullopt;
 }
 
+// Channels no criterion below reads: the upper-neck shear, bending about x and twist, and the
+// lumbar shears (Nij takes Fx, Fz, My; the lumbar criteria Fz). Filtering them (~0.25 M
+// instructions each over a 0.2 s record) went unused.
+bool criteria_read(Channel c) {
+  return c != C::kNeckUpperFy && c != C::kNeckUpperMx && c != C::kNeckUpperMz && c != C::kLumbarFx &&
+         c != C::kLumbarFy;
+}
+
 void check_filterable(int cfc, double dt_s, std::string_view what) {
   // Bilinear design needs omega_d T / 2 < pi / 2, i.e. 2.0775 CFC < fs / 2.
   if (2.0 * kJ211DesignConstant * cfc * dt_s >= 1.0)
@@ -109,6 +117,7 @@ InjuryResults compute_injury(const ChannelSet& s, const InjuryOptions& opt, Filt
     auto& out = p.filtered[static_cast<std::size_t>(info.id)];
     if (cfc > 0) {
       check_filterable(cfc, s.dt_s, info.name);
+      if (!criteria_read(info.id)) continue;  // checked as before, not filtered (FilteredChannels)
       out = filter_j211(s[info.id], s.dt_s, cfc);
     } else {
       out = s[info.id];

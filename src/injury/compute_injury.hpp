@@ -70,7 +70,8 @@ struct InjuryResults {
 InjuryResults compute_injury(const ChannelSet& channels, const InjuryOptions& options);
 
 // The channels compute_injury worked from, by Channel: each J211-filtered at its group's class
-// (InjuryResults::cfc), or as given where that class is 0; empty where the channel is absent.
+// (InjuryResults::cfc), or as given where that class is 0; empty where the channel is absent,
+// and for the channels no criterion reads when filtered (upper-neck Fy, Mx, Mz; lumbar Fx, Fy).
 using FilteredChannels = std::array<std::vector<double>, kChannelCount>;
 
 // As above, and hands over the filtered channels (so that a caller wanting the same filtered

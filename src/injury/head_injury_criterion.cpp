@@ -113,15 +113,31 @@ HicResult compute_hic(std::span<const double> a_g, double dt_s, double t0_s, dou
       const double k_lo = static_cast<double>(j_lo - i);
       if (std::min(si_row * si_row, pow5(d_row) / (k_lo * k_lo * k_lo)) * (1.0 + 1e-9) <= best)
         continue;
-      for (std::size_t j = j_lo; j <= j_hi; ++j) {
-        const double d = c[j] - ci;
-        if (d <= 0.0) continue;
-        const double v = pow5(d) * inv_k3[j - i];
-        if (v > best) {
-          best = v;
-          bi_best = i;
-          bj_best = j;
+      // The row's largest v, then (when it beats the best) its first j: what testing each j in
+      // turn for a strict record (v > best) finds. A d <= 0 gives v <= 0 <= best, never a record,
+      // and a NaN never wins a comparison, so neither needs a test of its own. Four running
+      // maxima: no chain of dependent compares through the row.
+      const auto v_at = [&](std::size_t j) { return pow5(c[j] - ci) * inv_k3[j - i]; };
+      double m0 = best, m1 = best, m2 = best, m3 = best;
+      std::size_t j = j_lo;
+      for (; j + 3 <= j_hi; j += 4) {
+        const double v0 = v_at(j), v1 = v_at(j + 1), v2 = v_at(j + 2), v3 = v_at(j + 3);
+        m0 = v0 > m0 ? v0 : m0;
+        m1 = v1 > m1 ? v1 : m1;
+        m2 = v2 > m2 ? v2 : m2;
+        m3 = v3 > m3 ? v3 : m3;
+      }
+      for (; j <= j_hi; ++j) {
+        const double v = v_at(j);
+        m0 = v > m0 ? v : m0;
+      }
+      const double m = std::max(std::max(m0, m1), std::max(m2, m3));
+      if (m > best) {
+        for (j = j_lo; v_at(j) != m; ++j) {
         }
+        best = m;
+        bi_best = i;
+        bj_best = j;
       }
     }
   };

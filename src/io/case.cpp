@@ -51,6 +51,25 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
   return best;
 }
 
+bool is_plain_yaml_scalar(std::string_view text) {
+  // A conservative subset of YAML 1.2 plain scalars (§7.3.3): no indicator starts it ('-' only
+  // before a digit or '.', as in "-5 deg"), no ':', '#', quote, bracket, brace, comma, tab or line
+  // end inside, no space at either end, and not a word the reader takes for null.
+  if (text.empty() || text.front() == ' ' || text.back() == ' ') return false;
+  if (text == "~" || text == "null" || text == "Null" || text == "NULL") return false;
+  const char first = text.front();
+  const bool first_ok = (first >= '0' && first <= '9') || (first >= 'a' && first <= 'z') ||
+                        (first >= 'A' && first <= 'Z') || first == '.' || first == '+' ||
+                        (first == '-' && text.size() > 1 && ((text[1] >= '0' && text[1] <= '9') || text[1] == '.'));
+  if (!first_ok) return false;
+  for (char ch : text) {
+    const bool ok = (ch >= '0' && ch <= '9') || (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || ch == ' ' ||
+                    ch == '.' || ch == '_' || ch == '+' || ch == '-' || ch == '/' || ch == '^' || ch == '*';
+    if (!ok) return false;
+  }
+  return true;
+}
+
 namespace {
 
 SourceMark to_mark(const YAML::Mark& m) {
@@ -286,7 +305,7 @@ struct Parser {
       } else if (c.default_text) {
         child.present = true;
         if (c.kind == FieldKind::text) child.text = *c.default_text;
-        else parse_value(YAML::Load(*c.default_text), c, child);
+        else parse_value(is_plain_yaml_scalar(*c.default_text) ? YAML::Node(*c.default_text) : YAML::Load(*c.default_text), c, child);
       } else if (c.kind == FieldKind::section) {
         child.present = true;  // a section without keys: its own defaults
         parse_section(YAML::Node(), c, child);

@@ -70,6 +70,12 @@ Case parse_case(const std::string& yaml_text, const std::string& file_label);
 // The case with every key filled in, in SI, as YAML that parses back to the same case.
 std::string expanded_yaml(const Case& c);
 
+// True when YAML would read `text` as a plain scalar equal to itself (a number with its unit, a
+// word): such a default is made a scalar node directly, without running the YAML reader on it
+// (some 30,000 instructions for each of a case's ~50 defaults). False for anything else, which
+// goes through YAML::Load.
+bool is_plain_yaml_scalar(std::string_view text);
+
 // Closest of `candidates` to `word` by edit distance, or "" when none is close.
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates);
 

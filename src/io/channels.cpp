@@ -35,10 +35,8 @@ void write_csv_pieces(const ChannelTable& t, const std::function<void(std::strin
       p = start;
     }
     // Each number in shortest round-trip form, the text of fmt::format("{}", x) (io/shortest_double.hpp).
-    for (std::size_t c = 0; c < n; ++c) {
-      p = write_shortest_double(*v++, p);
-      *p++ = ',';
-    }
+    p = write_shortest_doubles(v, n, p);
+    v += n;
     p[-1] = '\n';
   }
   sink(std::string_view(start, static_cast<std::size_t>(p - start)));

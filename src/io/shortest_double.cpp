@@ -50,25 +50,31 @@ int count_digits(std::uint64_t n) {
 
 }  // namespace shortest_double
 
-// n/10^6 as a fixed-point number with 57 fraction bits, y = n * ceil(2^57/10^6): the top bits
-// are the first two digits, and each multiplication of the fraction by 100 brings up the next
-// two (James Anhalt's "jeaiii" method). The scale exceeds 2^57/10^6 by under one unit, so y is
-// high by under n/2^57 < 7e-10 of the first pair's unit; three multiplications by 100 grow that
-// to under 7e-4 of the last pair's unit, short of the next digit (the true fractions are whole
-// hundredths). tests/io/shortest_double_test checks all 10^8 values of n.
+// Eight digits as two four-digit blocks from a table of all 10^4 (40 kB, built at compile
+// time): one division by 10^4 (a multiplication and a shift) and two 4-byte copies, where the
+// two-digit table took four multiplications and four copies. tests/io/shortest_double_test
+// checks all 10^8 values of n.
 
 namespace shortest_double {
+struct FourDigits {
+  char c[10000][4];
+};
+constexpr FourDigits make_four_digits() {
+  FourDigits t{};
+  for (int v = 0; v < 10000; ++v) {
+    t.c[v][0] = static_cast<char>('0' + v / 1000);
+    t.c[v][1] = static_cast<char>('0' + v / 100 % 10);
+    t.c[v][2] = static_cast<char>('0' + v / 10 % 10);
+    t.c[v][3] = static_cast<char>('0' + v % 10);
+  }
+  return t;
+}
+constexpr FourDigits kFourDigits = make_four_digits();
+
 inline void eight_digits(char* p, std::uint32_t n) {
-  constexpr std::uint64_t kScale = (std::uint64_t{1} << 57) / 1000000 + 1;
-  constexpr std::uint64_t kFraction = (std::uint64_t{1} << 57) - 1;
-  std::uint64_t y = std::uint64_t{n} * kScale;
-  std::memcpy(p, shortest_double::kDigitPairs + 2 * (y >> 57), 2);
-  y = (y & kFraction) * 100;
-  std::memcpy(p + 2, shortest_double::kDigitPairs + 2 * (y >> 57), 2);
-  y = (y & kFraction) * 100;
-  std::memcpy(p + 4, shortest_double::kDigitPairs + 2 * (y >> 57), 2);
-  y = (y & kFraction) * 100;
-  std::memcpy(p + 6, shortest_double::kDigitPairs + 2 * (y >> 57), 2);
+  const std::uint32_t high = n / 10000;
+  std::memcpy(p, kFourDigits.c[high], 4);
+  std::memcpy(p + 4, kFourDigits.c[n - high * 10000], 4);
 }
 }  // namespace shortest_double
 
@@ -290,49 +296,54 @@ Decimal64 shortest_decimal(double x) {
   return {d.significand, d.exponent};
 }
 
-char* write_shortest_double(double x, char* out) {
-  using shortest_double::copy24, shortest_double::count_digits, shortest_double::kDigitPairs,
-      shortest_double::write_digits24;
+namespace shortest_double {
+
+// nan, inf: fmt's words. Apart from the common path, which then needs fewer registers saved.
+[[gnu::noinline, gnu::cold]] char* write_non_finite(double x, char* out) { return fmt::format_to(out, "{}", x); }
+
+// d[.ddd]e+XX (fmt: the point only with more than one digit; two exponent digits at least).
+[[gnu::noinline]] char* write_exponent_form(const char* digits, int size, int output_exp, char* out) {
+  out[0] = digits[0];
+  if (size > 1) {
+    out[1] = '.';
+    copy24(out + 2, digits + 1);
+    out += size + 1;
+  } else {
+    out += 1;
+  }
+  *out++ = 'e';
+  int e = output_exp;
+  if (e < 0) {
+    *out++ = '-';
+    e = -e;
+  } else {
+    *out++ = '+';
+  }
+  if (e >= 100) {
+    *out++ = static_cast<char>('0' + e / 100);
+    e %= 100;
+  }
+  std::memcpy(out, kDigitPairs + 2 * e, 2);
+  return out + 2;
+}
+
+inline char* write_shortest(double x, char* out) {
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
   constexpr std::uint64_t kExponentMask = 0x7ff0000000000000ull;
-  if ((bits & kExponentMask) == kExponentMask) return fmt::format_to(out, "{}", x);  // nan, inf (fmt's words)
+  if ((bits & kExponentMask) == kExponentMask) return write_non_finite(x, out);
   if (bits >> 63) *out++ = '-';
   if ((bits << 1) == 0) {  // +-0, some 6% of a run's numbers (unused axes): no digit search
     *out = '0';
     return out + 1;
   }
-  const shortest_double::Decimal dec = shortest_double::to_decimal(std::fabs(x));
+  const Decimal dec = to_decimal(std::fabs(x));
   const int size = count_digits(dec.significand);
   // The digits in a scratch buffer, with 24 readable bytes from their start for copy24.
   char scratch[48] = {};
   write_digits24(scratch, dec.significand);
   const char* digits = scratch + 24 - size;
   const int output_exp = dec.exponent + size - 1;  // x = d.ddd * 10^output_exp
-  if (output_exp < -4 || output_exp >= 16) {
-    // d[.ddd]e+XX (fmt: the point only with more than one digit; two exponent digits at least).
-    out[0] = digits[0];
-    if (size > 1) {
-      out[1] = '.';
-      copy24(out + 2, digits + 1);
-      out += size + 1;
-    } else {
-      out += 1;
-    }
-    *out++ = 'e';
-    int e = output_exp;
-    if (e < 0) {
-      *out++ = '-';
-      e = -e;
-    } else {
-      *out++ = '+';
-    }
-    if (e >= 100) {
-      *out++ = static_cast<char>('0' + e / 100);
-      e %= 100;
-    }
-    std::memcpy(out, kDigitPairs + 2 * e, 2);
-    return out + 2;
-  }
+  if (output_exp < -4 || output_exp >= 16) return write_exponent_form(digits, size, output_exp, out);
   const int point = dec.exponent + size;  // digits before the decimal point
   if (dec.exponent >= 0) {
     // 1234e5 -> 123400000 (point <= 16 here).
@@ -351,6 +362,19 @@ char* write_shortest_double(double x, char* out) {
   std::memcpy(out, "0.000", 5);
   copy24(out + 2 - point, digits);
   return out + 2 - point + size;
+}
+
+}  // namespace shortest_double
+
+char* write_shortest_double(double x, char* out) { return shortest_double::write_shortest(x, out); }
+
+char* write_shortest_doubles(const double* values, std::size_t n, char* out) {
+  // One call a row: the number's writer inlined, no call and register saves per number.
+  for (std::size_t i = 0; i < n; ++i) {
+    out = shortest_double::write_shortest(values[i], out);
+    *out++ = ',';
+  }
+  return out;
 }
 
 }  // namespace seatsim

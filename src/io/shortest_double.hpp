@@ -18,6 +18,11 @@ inline constexpr std::size_t kShortestDoubleSpace = 64;
 // the text. Identical to fmt::format("{}", x) for every double (tests/io/shortest_double_test).
 char* write_shortest_double(double x, char* out);
 
+// The n numbers at `values`, each as write_shortest_double writes it and followed by ',', at
+// `out` (which must have 25 bytes a number and kShortestDoubleSpace more writable); returns the
+// end. A channels.csv row in one call.
+char* write_shortest_doubles(const double* values, std::size_t n, char* out);
+
 // The shortest decimal significand and exponent of a positive finite x (x = significand *
 // 10^exponent, the closest such when several are shortest): fmt::detail::dragonbox::to_decimal's.
 struct Decimal64 {

@@ -37,7 +37,18 @@ void append_base64(std::string& out, std::string_view bytes) {
   char* p = out.data() + at;
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
   const std::size_t whole = bytes.size() / 3 * 3;
-  for (std::size_t i = 0; i < whole; i += 3, p += 4) {
+  std::size_t i = 0;
+  // Six bytes (two groups) a step from one 8-byte big-endian read, while 8 bytes remain readable.
+  for (; i + 8 <= bytes.size(); i += 6, p += 8) {
+    std::uint64_t v;
+    std::memcpy(&v, b + i, 8);
+    v = __builtin_bswap64(v);  // b[i] in the top byte
+    std::memcpy(p, kBase64Pairs.c[(v >> 52) & 0xfff], 2);
+    std::memcpy(p + 2, kBase64Pairs.c[(v >> 40) & 0xfff], 2);
+    std::memcpy(p + 4, kBase64Pairs.c[(v >> 28) & 0xfff], 2);
+    std::memcpy(p + 6, kBase64Pairs.c[(v >> 16) & 0xfff], 2);
+  }
+  for (; i < whole; i += 3, p += 4) {
     const std::uint32_t v = (std::uint32_t{b[i]} << 16) | (std::uint32_t{b[i + 1]} << 8) | b[i + 2];
     std::memcpy(p, kBase64Pairs.c[v >> 12], 2);
     std::memcpy(p + 2, kBase64Pairs.c[v & 0xfff], 2);

@@ -521,9 +521,16 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   // Criteria and peaks come from the 20 kHz record up to where the run got.
   const std::size_t n_done = rec.next_sample;
   if (n_done > 8) {
-    ChannelSet used = injury_record;
-    for (auto& v : used.values)
-      if (!v.empty()) v.resize(n_done);
+    // The record as far as the run got (a copy only when it stopped early: ~0.9 MB otherwise).
+    ChannelSet trimmed;
+    bool whole = true;
+    for (const auto& v : injury_record.values) whole = whole && (v.empty() || v.size() == n_done);
+    if (!whole) {
+      trimmed = injury_record;
+      for (auto& v : trimmed.values)
+        if (!v.empty()) v.resize(n_done);
+    }
+    const ChannelSet& used = whole ? injury_record : trimmed;
     InjuryOptions io;
     io.si_until_s = m.si_until;
     // Head strikes: contact events of the head surface that begin with a normal approach speed of

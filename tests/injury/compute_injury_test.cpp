@@ -10,6 +10,7 @@
 
 #include "injury/channel_csv.hpp"
 #include "injury/head_injury_criterion.hpp"
+#include "injury/j211_filter.hpp"
 #include "injury/severity_index.hpp"
 #include "math/types.hpp"
 #include "pulses.hpp"
@@ -77,6 +78,37 @@ TEST(ComputeInjury, SameResultsForSimulatedAndMeasuredChannels) {
 
 // Criteria follow the J211 signs: pelvis a_z < 0 (upward) is eyeballs-down spinal loading;
 // lumbar Fz < 0 is compression; dual-strap total is the peak of the sum, not the sum of peaks.
+// The channels no criterion reads (upper-neck Fy, Mx, Mz; lumbar Fx, Fy) are left unfiltered:
+// the criteria with them present are those without them, and every other channel handed back is
+// filter_j211 of its input at its group's class.
+TEST(ComputeInjury, UnreadChannelsChangeNothingAndAreNotFiltered) {
+  ChannelSet full = synthetic_run();
+  const std::size_t n = full[Channel::kHeadAx].size();
+  auto wave = [&](double a, double f) {
+    std::vector<double> v(n);
+    for (std::size_t k = 0; k < n; ++k) v[k] = a * std::sin(f * static_cast<double>(k) * full.dt_s);
+    return v;
+  };
+  full[Channel::kNeckUpperFx] = wave(300.0, 40.0);
+  full[Channel::kNeckUpperFz] = wave(900.0, 30.0);
+  full[Channel::kNeckUpperMy] = wave(20.0, 50.0);
+  full[Channel::kFemurLeftFz] = wave(-800.0, 20.0);
+  ChannelSet reduced = full;
+  const Channel unread[] = {Channel::kNeckUpperFy, Channel::kNeckUpperMx, Channel::kNeckUpperMz, Channel::kLumbarFx,
+                            Channel::kLumbarFy};
+  for (Channel c : unread) full[c] = wave(1000.0, 70.0 + static_cast<double>(static_cast<int>(c)));
+  FilteredChannels f_full, f_reduced;
+  const InjuryResults a = compute_injury(full, {}, f_full);
+  const InjuryResults b = compute_injury(reduced, {}, f_reduced);
+  EXPECT_EQ(to_json(a).dump(), to_json(b).dump());
+  for (Channel c : unread) EXPECT_TRUE(f_full[static_cast<std::size_t>(c)].empty());
+  for (const ChannelInfo& info : channel_table()) {
+    if (!reduced.has(info.id)) continue;
+    const int cfc = a.cfc[static_cast<std::size_t>(info.group)];
+    EXPECT_EQ(f_full[static_cast<std::size_t>(info.id)], filter_j211(full[info.id], full.dt_s, cfc)) << info.name;
+  }
+}
+
 TEST(ComputeInjury, SignConventionsAndStrapSum) {
   const ChannelSet s = synthetic_run();
   const InjuryResults r = compute_injury(s, {});

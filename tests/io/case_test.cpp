@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
+#include <random>
+
+#include <yaml-cpp/yaml.h>
 
 #include "io/case.hpp"
 #include "io/schema.hpp"
@@ -31,6 +35,52 @@ TEST(Case, DefaultsFillEveryKey) {
   EXPECT_FALSE(c.node("simulation.duration").given);
   EXPECT_FALSE(c.present("crash.pulse.velocity_change"));
   EXPECT_TRUE(c.flag("simulation.outputs.aircraft"));
+}
+
+
+// The defaults taken without the YAML reader (is_plain_yaml_scalar) against the reader itself:
+// every schema default it accepts, and random strings over an alphabet of YAML indicators, must
+// read back with YAML::Load as a scalar node holding exactly the text.
+::testing::AssertionResult yaml_reads_as_itself(const std::string& t) {
+  try {
+    const YAML::Node n = YAML::Load(t);
+    if (n.IsScalar() && n.Scalar() == t) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "'" << t << "' reads back otherwise";
+  } catch (const YAML::Exception& e) {
+    return ::testing::AssertionFailure() << "'" << t << "': " << e.what();
+  }
+}
+
+TEST(Case, PlainDefaultsAreWhatTheYamlReaderGives) {
+  int plain = 0, loaded = 0;
+  std::function<void(const Field&)> walk = [&](const Field& f) {
+    if (f.default_text && f.kind != FieldKind::text) {
+      if (is_plain_yaml_scalar(*f.default_text)) {
+        ++plain;
+        EXPECT_TRUE(yaml_reads_as_itself(*f.default_text)) << f.key;
+      } else {
+        ++loaded;
+      }
+    }
+    for (const Field& c : f.children) walk(c);
+  };
+  walk(case_schema());
+  EXPECT_GT(plain, 50);  // numbers with units, flags, choices
+  EXPECT_GT(loaded, 0);   // tables and vectors still go through the reader
+  for (const char* t : {"null", "~", "Null", "NULL", "", " 1", "1 ", "- 1", "-", "a: b", "a #b", "'1'", "[1]", "{x: 1}", "*a",
+                        "&a", "!t", "%x", "@", "1,2", "?", "|", ">"})
+    EXPECT_FALSE(is_plain_yaml_scalar(t)) << t;
+  std::mt19937 rng(1212);
+  const std::string alphabet = "0123456789abcXYZ .-+_/^*:#,'\"[]{}&!%@|>?~\t";
+  int accepted = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::string t;
+    for (std::size_t k = 1 + rng() % 8; k-- > 0;) t += alphabet[rng() % alphabet.size()];
+    if (!is_plain_yaml_scalar(t)) continue;
+    ++accepted;
+    ASSERT_TRUE(yaml_reads_as_itself(t));
+  }
+  EXPECT_GT(accepted, 500);
 }
 
 TEST(Case, VectorsAsMapOrList) {
