@@ -74,15 +74,20 @@ void run_two_pole_backward(const J211Coefficients& c, const std::vector<double>&
   keep(0, mean);
   keep(1, mean);
   const std::size_t t_end = size - ext;  // reversed index of w[ext], plus one
-  for (std::size_t t = 2; t < t_end; ++t) {
+  // Below t = ext the outputs land on the extension past x's end (w index >= ext + n), from
+  // there on on x itself (t < t_end keeps the index >= ext): two loops, no test per sample.
+  const auto step = [&](std::size_t t) {
     const double x0 = at(t);
     const double y0 = c.a0 * x0 + c.a1 * x1 + c.a2 * x2 + c.b1 * y1 + c.b2 * y2;
     x2 = x1;
     x1 = x0;
     y2 = y1;
     y1 = y0;
-    keep(t, y0);
-  }
+    return y0;
+  };
+  const std::size_t t_kept = std::min(std::max<std::size_t>(ext, 2), t_end);
+  for (std::size_t t = 2; t < t_kept; ++t) step(t);
+  for (std::size_t t = t_kept; t < t_end; ++t) y[size - 1 - t - ext] = step(t);
 }
 
 }  // namespace
