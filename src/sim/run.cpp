@@ -453,9 +453,16 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   // Criteria and peaks come from the 20 kHz record up to where the run got.
   const std::size_t n_done = rec.next_sample;
   if (n_done > 8) {
-    ChannelSet used = injury_record;
-    for (auto& v : used.values)
-      if (!v.empty()) v.resize(n_done);
+    // The record as far as the run got (a copy only when it stopped early: ~0.9 MB otherwise).
+    ChannelSet trimmed;
+    bool whole = true;
+    for (const auto& v : injury_record.values) whole = whole && (v.empty() || v.size() == n_done);
+    if (!whole) {
+      trimmed = injury_record;
+      for (auto& v : trimmed.values)
+        if (!v.empty()) v.resize(n_done);
+    }
+    const ChannelSet& used = whole ? injury_record : trimmed;
     InjuryOptions io;
     io.si_until_s = m.si_until;
     // Head strikes: contact events of the head surface that begin with a normal approach speed of
@@ -564,8 +571,9 @@ void write_outputs(const RunOutput& out, const std::filesystem::path& dir) {
   write_file_atomic(dir / "summary.json", summary, sync);
   // report.html is drawn from what the three files hold, as `seatsim report DIR` draws it (the
   // same page, byte for byte), but from memory: reading channels.csv back cost more than writing
-  // it. A run that failed before its first row (while settling) has nothing to draw.
-  if (out.channels.rows() > 0) write_report(dir, report_inputs_from_run(dir, out.channels, summary, model), sync);
+  // it; and from the objects themselves, not the text read back (write_run_report). A run that
+  // failed before its first row (while settling) has nothing to draw.
+  if (out.channels.rows() > 0) write_run_report(dir, out.channels, out.summary, summary, out.model, model, sync);
   else std::filesystem::remove(dir / "report.html");  // never a previous run's report beside this summary
 }
 
