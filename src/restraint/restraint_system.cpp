@@ -1,7 +1,9 @@
 #include "restraint/restraint_system.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -156,17 +158,23 @@ class SectionSolver {
       if (t.t1 - lb * t.t2 <= held && t.t2 - lb * t.t1 <= held) return t;
     }
     const double e = std::exp(x);
+    // The split the search returns is one it evaluated: the last (the loop's), or, when it returns
+    // before its loop, the start (t) or the other end (then the last too). Its tensions are kept
+    // (`last`) rather than computed again (at is deterministic: the same bits).
+    SideTensions last;
+    const auto settle = [&](double sp) {
+      if (std::bit_cast<std::uint64_t>(sp) == std::bit_cast<std::uint64_t>(last.split)) t = last;
+      else if (std::bit_cast<std::uint64_t>(sp) != std::bit_cast<std::uint64_t>(s_.split)) at(sp, t);
+    };
     if (t.t1 - e * t.t2 > held) {
       // Webbing slides from the buckle side to the anchor side: more split, until T1 = e T2.
-      auto h = [&](double sp) { SideTensions r; at(sp, r); return r.t1 - e * r.t2; };
+      auto h = [&](double sp) { at(sp, last); return last.t1 - e * last.t2; };
       const double hi = std::max(s_.split, l1 - payout);
-      const double sp = find_bracketed_root(h, s_.split, hi, t.t1 - e * t.t2, h(hi), 1e-12, 60);
-      at(sp, t);
+      settle(find_bracketed_root(h, s_.split, hi, t.t1 - e * t.t2, h(hi), 1e-12, 60));
     } else if (t.t2 - e * t.t1 > held) {
-      auto h = [&](double sp) { SideTensions r; at(sp, r); return r.t2 - e * r.t1; };
+      auto h = [&](double sp) { at(sp, last); return last.t2 - e * last.t1; };
       const double lo = std::min(s_.split, l0 - l2);
-      const double sp = find_bracketed_root(h, lo, s_.split, h(lo), t.t2 - e * t.t1, 1e-12, 60);
-      at(sp, t);
+      settle(find_bracketed_root(h, lo, s_.split, h(lo), t.t2 - e * t.t1, 1e-12, 60));
     }
     return t;
   }

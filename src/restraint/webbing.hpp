@@ -31,7 +31,8 @@ double fit_free_length(const ForceDeflectionCurve& curve, double fitted_length, 
 // Elongation on the loading curve that gives force F (inverse of loading_force), m.
 double elongation_at_force(const ForceDeflectionCurve& curve, double force);
 
-// Tension of a section side with elongation `deflection` (m) and its rate (m/s), Eq. (3); 0 when slack.
+// Tension of a section side with elongation `deflection` (m) and its rate (m/s), Eq. (3); 0 when slack:
+// contact_force(m.curve, s, deflection, rate) for deflection > 0, bit for bit (webbing_test).
 double webbing_tension(const WebbingModel& m, const ForceDeflectionState& s, double deflection, double rate);
 
 // Load-time check of a webbing model; throws std::invalid_argument naming `what`.

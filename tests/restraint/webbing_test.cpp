@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <random>
+
 #include "restraint/restraint_system.hpp"
 #include "test_support.hpp"
 
@@ -117,6 +122,53 @@ TEST(Webbing, StrainTableScalesWithFreeLength) {
   const ForceDeflectionCurve c = webbing_curve_from_strain({0.02, 0.05, 0.08}, {2000.0, 6500.0, 11100.0}, 1.5, 0.0);
   EXPECT_NEAR(loading_force(c, 0.05 * 1.5), 6500.0, 1e-9);
   EXPECT_NEAR(elongation_at_force(c, 6500.0), 0.075, 1e-12);
+}
+
+// webbing_tension writes static_force's branches out for speed (webbing.cpp); the independent
+// answer is the contact module's own element, contact_force, which it must match bit for bit
+// (the same operations in the same order) on every branch of Fig. 4: random curves (with and
+// without a rate term), random deflection histories committed by commit_deflection (loading,
+// unloading beyond point 2, partial reloads, returns to zero), and at each committed state
+// evaluations below, at and above the committed deflection, near the curve's points and at 0.
+TEST(Webbing, TensionIsContactForceBitForBitOnEveryBranch) {
+  std::mt19937_64 g(8);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  long long compared = 0;
+  std::array<long long, 3> on_branch{};
+  for (int curve = 0; curve < 100; ++curve) {
+    WebbingModel w;
+    const double x0 = 0.005 + 0.03 * u(g);
+    w.curve.deflection = {x0, x0 * (1.2 + 2.0 * u(g)), 0.0};
+    w.curve.deflection[2] = w.curve.deflection[1] * (1.1 + 1.5 * u(g));
+    const double f0 = 3000.0 * u(g);
+    w.curve.force = {f0, f0 + 6000.0 * u(g), 0.0};
+    w.curve.force[2] = w.curve.force[1] + (curve % 5 == 0 ? 0.0 : 8000.0 * u(g));  // some flat
+    w.curve.rate_coefficient = curve % 3 == 0 ? 0.0 : 0.5 * u(g);
+    w.free_length = 1.0;
+    ForceDeflectionState s;
+    for (int step = 0; step < 300; ++step) {
+      const double top = w.curve.deflection[2] * 1.5;
+      const double d = step % 37 == 0 ? 0.0 : (u(g) < 0.5 ? s.deflection + 0.1 * top * (u(g) - 0.5) : top * u(g));
+      commit_deflection(w.curve, s, d);
+      ++on_branch[static_cast<int>(s.branch)];
+      const std::array<double, 12> probes = {0.0, -1e-3, s.deflection, s.deflection * (1.0 - 1e-9),
+                                             s.deflection * (1.0 + 1e-9), w.curve.deflection[0],
+                                             w.curve.deflection[1], w.curve.deflection[2], s.curve_deflection,
+                                             s.reload_deflection, top * u(g), s.deflection * (0.5 + u(g))};
+      for (double x : probes) {
+        const double rate = u(g) < 0.2 ? 0.0 : 4.0 * (u(g) - 0.5);
+        const double want = x <= 0.0 ? 0.0 : contact_force(w.curve, s, x, rate);
+        const double got = webbing_tension(w, s, x, rate);
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want))
+            << "curve " << curve << " step " << step << " branch " << static_cast<int>(s.branch) << " d " << x
+            << " rate " << rate << ": " << got << " vs " << want;
+        ++compared;
+      }
+    }
+  }
+  // Every branch was exercised, many times.
+  for (long long n : on_branch) EXPECT_GT(n, 500);
+  EXPECT_EQ(compared, 100LL * 300 * 12);
 }
 
 }  // namespace
