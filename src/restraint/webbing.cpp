@@ -68,12 +68,14 @@ inline double web_reloading(const ForceDeflectionCurve& c, double dr, double fr,
   const double line = fr + (fc - fr) * (d - dr) / (dc - dr);
   return std::min(std::max(line, 0.0), web_loading(c, d));
 }
-inline double web_static_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d) {
+// The hysteresis branches, out of line: the section solve is flattened into its caller with the
+// wrap, and this code inlined there cost the wrap registers (spills) on every evaluation.
+[[gnu::noinline]] double web_hysteresis_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s,
+                                              double d) {
   const bool decreasing = d < s.deflection;
   switch (s.branch) {
     case FdBranch::loading:
-      if (decreasing && s.deflection > c.deflection[1]) return web_unloading(c, s.deflection, s.curve_force, d);
-      return web_loading(c, d);
+      return web_unloading(c, s.deflection, s.curve_force, d);  // decreasing && plastic (below)
     case FdBranch::unloading:
       if (decreasing || d == s.deflection) return web_unloading(c, s.unload_deflection, s.unload_force, d);
       return web_reloading(c, s.deflection, s.turn_force, s.curve_deflection, s.curve_force, d);
@@ -82,6 +84,11 @@ inline double web_static_force(const ForceDeflectionCurve& c, const ForceDeflect
       return web_reloading(c, s.reload_deflection, s.reload_force, s.curve_deflection, s.curve_force, d);
   }
   return 0.0;
+}
+inline double web_static_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d) {
+  // On the loading curve, unless unloading from beyond point 2 (static_force's first case).
+  if (s.branch == FdBranch::loading && !(d < s.deflection && s.deflection > c.deflection[1])) return web_loading(c, d);
+  return web_hysteresis_force(c, s, d);
 }
 
 }  // namespace
