@@ -1,23 +1,12 @@
 #include "dynamics/forward_dynamics.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <utility>
 
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/joint_resistance.hpp"
 #include "dynamics/mass_matrix.hpp"
-
-// The packs here are GCC vectors of four doubles; in a build without -mavx GCC and clang warn that
-// passing them by value would change the ABI (-Wpsabi). Every such function is file-local and
-// inlined, so no ABI is involved. GCC emits the note when it generates code, at the end of the
-// translation unit, so the setting is not popped: it stays off for the rest of this unity file,
-// whose other sources pass no vector types.
-#if defined(__clang__)
-#pragma clang diagnostic ignored "-Wpsabi"
-#elif defined(__GNUC__)
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
+#include "math/pack4.hpp"
 
 namespace seatsim {
 
@@ -90,18 +79,10 @@ static_assert(ancestor_ranges_exact(), "a DOF's ancestors do not form two contig
 // element gets the one product and difference of the scalar loop (no FMA: -ffp-contract=off), so
 // the result is bit-for-bit that loop's. y and x never overlap (different columns, or a column
 // and the rhs). Loads and stores through memcpy: the columns are only 8-byte aligned.
-using Pack4 = double __attribute__((vector_size(32)));
-using Pack2 = double __attribute__((vector_size(16)));
-template <typename P>
-inline P load_pack(const double* p) {
-  P v;
-  std::memcpy(&v, p, sizeof(P));
-  return v;
-}
-template <typename P>
-inline void store_pack(double* p, const P& v) {
-  std::memcpy(p, &v, sizeof(P));
-}
+using pack4::load_pack;
+using pack4::Pack2;
+using pack4::Pack4;
+using pack4::store_pack;
 template <int N>
 inline void axpy_minus_fixed(double* __restrict__ y, const double* __restrict__ x, double a) {
   if constexpr (N >= 4) {

@@ -1,5 +1,6 @@
 #include "dynamics/inverse_dynamics.hpp"
 
+#include "dynamics/lanes4.hpp"
 #include "dynamics/spatial.hpp"
 #include "dynamics/subspace_dot.hpp"
 
@@ -29,40 +30,125 @@ inline Vec3 transpose_times(const Mat3& r, const Vec3& x) {
               r(0, 2) * x[0] + (r(1, 2) * x[1] + r(2, 2) * x[2]));
 }
 
-// kZeroVdot: vdot = 0 (the bias forces of forward dynamics), so the S vdot terms, exact zeros, are
-// left out.
+// Forward-pass step of segment i alone: a_i = iX_p a_p + S_i vdot_i + c_i;
+// f_i = I_i a_i + v_i x* I_i v_i - f_ext - f_g. kZeroVdot: vdot = 0 (the bias forces of forward
+// dynamics), so the S vdot terms, exact zeros, are left out.
 template <bool kZeroVdot>
-void newton_euler(const OccupantModel& model, OccupantData& d, [[maybe_unused]] const VecV& vdot, const Vec3& gravity, VecV& tau) {
-  // Forward pass: a_i = iX_p a_p + S_i vdot_i + c_i; f_i = I_i a_i + v_i x* I_i v_i - f_ext - f_g.
-  for (int i = 0; i < kNumSegments; ++i) {
-    const SegmentLayout& L = kSegmentLayout[i];
-    Vec6 a = d.velocity_bias[i];
-    if (L.parent >= 0)
-      a += spatial::motion_to_child(d.joint_rotation[i], d.joint_offset[i], d.scratch_acc[L.parent]);
-    if constexpr (!kZeroVdot)
-      for (int k = 0; k < L.nv; ++k) a += d.motion_subspace[i].col(k) * vdot[L.v_index + k];
-    d.scratch_acc[i] = a;
+inline void forward_segment(const OccupantModel& model, OccupantData& d, [[maybe_unused]] const VecV& vdot,
+                            const Vec3& gravity, int i) {
+  const SegmentLayout& L = kSegmentLayout[i];
+  Vec6 a = d.velocity_bias[i];
+  if (L.parent >= 0)
+    a += spatial::motion_to_child(d.joint_rotation[i], d.joint_offset[i], d.scratch_acc[L.parent]);
+  if constexpr (!kZeroVdot)
+    for (int k = 0; k < L.nv; ++k) a += d.motion_subspace[i].col(k) * vdot[L.v_index + k];
+  d.scratch_acc[i] = a;
 
+  const SegmentProperties& sp = model.segments[i];
+  const Vec6& v = d.body_velocity[i];
+  Vec6 iv;
+  iv << sp.inertia.cwiseProduct(v.head<3>()), sp.mass * v.tail<3>();
+  Vec6 f;
+  f << sp.inertia.cwiseProduct(a.head<3>()), sp.mass * a.tail<3>();
+  f += spatial::cross_force(v, iv);
+  // External wrench and weight, both given in world axes, moved into body axes (origin = CoM).
+  const Mat3& rot = d.rotation[i];
+  f.head<3>() -= transpose_times(rot, d.external_moment[i]);
+  f.tail<3>() -= transpose_times(rot, d.external_force[i] + sp.mass * gravity);
+  d.scratch_force[i] = f;
+}
+
+// The limbs four at a time (lanes4.hpp; the same groups as compute_kinematics): each lane the
+// operations of forward_segment for its segment, in its order.
+
+template <bool kZeroVdot, int kNvLimb>
+inline void forward_limbs(const OccupantModel& model, OccupantData& d, [[maybe_unused]] const VecV& vdot,
+                          const Vec3& gravity, const lanes4::Segments& seg) {
+  using namespace lanes4;
+  Segments par;
+  V3 inertia, w_ext_m, w_ext_f;
+  Pack4 mass;
+  for (int l = 0; l < 4; ++l) {
+    const int i = seg[l];
     const SegmentProperties& sp = model.segments[i];
-    const Vec6& v = d.body_velocity[i];
-    Vec6 iv;
-    iv << sp.inertia.cwiseProduct(v.head<3>()), sp.mass * v.tail<3>();
-    Vec6 f;
-    f << sp.inertia.cwiseProduct(a.head<3>()), sp.mass * a.tail<3>();
-    f += spatial::cross_force(v, iv);
-    // External wrench and weight, both given in world axes, moved into body axes (origin = CoM).
-    const Mat3& rot = d.rotation[i];
-    f.head<3>() -= transpose_times(rot, d.external_moment[i]);
-    f.tail<3>() -= transpose_times(rot, d.external_force[i] + sp.mass * gravity);
-    d.scratch_force[i] = f;
+    par[l] = kSegmentLayout[i].parent;
+    mass[l] = sp.mass;
+    for (int k = 0; k < 3; ++k) {
+      inertia.c[k][l] = sp.inertia[k];
+      w_ext_m.c[k][l] = d.external_moment[i][k];
+      w_ext_f.c[k][l] = d.external_force[i][k] + sp.mass * gravity[k];
+    }
   }
-  // Backward pass: tau_i = S_i^T f_i; f_p += iX_p^T f_i.
-  for (int i = kNumSegments - 1; i >= 0; --i) {
-    const SegmentLayout& L = kSegmentLayout[i];
-    const Vec6& f = d.scratch_force[i];
-    project_onto_subspace(L, d.motion_subspace[i], f, tau);
-    if (L.parent >= 0)
-      d.scratch_force[L.parent] += spatial::force_to_parent(d.joint_rotation[i], d.joint_offset[i], f);
+  const M3 e = gather_m3(d.joint_rotation, seg);
+  const V3 r = gather3(d.joint_offset, seg);
+  const V3 wp = gather3(d.scratch_acc, par, 0), up = gather3(d.scratch_acc, par, 3);
+  V3 aw = gather3(d.velocity_bias, seg, 0) + transpose_times(e, wp);
+  V3 au = gather3(d.velocity_bias, seg, 3) + transpose_times(e, up - cross(r, wp));
+  if constexpr (!kZeroVdot) {
+    for (int k = 0; k < kNvLimb; ++k) {
+      Pack4 qdd;
+      for (int l = 0; l < 4; ++l) qdd[l] = vdot[kSegmentLayout[seg[l]].v_index + k];
+      aw = aw + qdd * gather3(d.motion_subspace, seg, 6 * k);
+      au = au + qdd * gather3(d.motion_subspace, seg, 6 * k + 3);
+    }
+  }
+  scatter3(d.scratch_acc, seg, aw, 0);
+  scatter3(d.scratch_acc, seg, au, 3);
+  const V3 vw = gather3(d.body_velocity, seg, 0), vu = gather3(d.body_velocity, seg, 3);
+  const V3 ivw = {{inertia.c[0] * vw.c[0], inertia.c[1] * vw.c[1], inertia.c[2] * vw.c[2]}};
+  const V3 ivu = mass * vu;
+  const V3 fw0 = {{inertia.c[0] * aw.c[0], inertia.c[1] * aw.c[1], inertia.c[2] * aw.c[2]}};
+  const V3 fu0 = mass * au;
+  const M3 rot = gather_m3(d.rotation, seg);
+  const V3 fw = (fw0 + (cross(vw, ivw) + cross(vu, ivu))) - transpose_times_plain(rot, w_ext_m);
+  const V3 fu = (fu0 + cross(vw, ivu)) - transpose_times_plain(rot, w_ext_f);
+  scatter3(d.scratch_force, seg, fw, 0);
+  scatter3(d.scratch_force, seg, fu, 3);
+}
+
+// Backward pass of the four limbs of a group: iX_p^T f_i for each, as force_to_parent computes
+// it, added to the parents in the order of the descending loop (the last lane first).
+inline void backward_limbs(OccupantData& d, const lanes4::Segments& seg) {
+  using namespace lanes4;
+  const M3 e = gather_m3(d.joint_rotation, seg);
+  const V3 r = gather3(d.joint_offset, seg);
+  const V3 fw = gather3(d.scratch_force, seg, 0), fu = gather3(d.scratch_force, seg, 3);
+  const V3 fp = times(e, fu);
+  const V3 top = times(e, fw) + cross(r, fp);
+  for (int l = 3; l >= 0; --l) {
+    Vec6& f = d.scratch_force[kSegmentLayout[seg[l]].parent];
+    for (int k = 0; k < 3; ++k) {
+      f[k] += top.c[k][l];
+      f[3 + k] += fp.c[k][l];
+    }
+  }
+}
+
+inline void backward_segment(OccupantData& d, int i) {
+  const SegmentLayout& L = kSegmentLayout[i];
+  if (L.parent >= 0)
+    d.scratch_force[L.parent] += spatial::force_to_parent(d.joint_rotation[i], d.joint_offset[i], d.scratch_force[i]);
+}
+
+// kTau: also the generalised forces tau_i = S_i^T f_i (the reactions need only the forces).
+template <bool kZeroVdot, bool kTau = true>
+void newton_euler(const OccupantModel& model, OccupantData& d, const VecV& vdot, const Vec3& gravity,
+                  [[maybe_unused]] VecV& tau) {
+  // Forward pass: the trunk, the upper arms and thighs, the forearms and lower legs.
+  for (int i = 0; i < lanes4::kTrunkSegments; ++i) forward_segment<kZeroVdot>(model, d, vdot, gravity, i);
+  forward_limbs<kZeroVdot, 3>(model, d, vdot, gravity, lanes4::kLimbBalls);
+  forward_limbs<kZeroVdot, 1>(model, d, vdot, gravity, lanes4::kLimbHinges);
+  // Backward pass: tau_i = S_i^T f_i once f_i is complete; f_p += iX_p^T f_i, leaves first (the
+  // descending loop's order for every parent's sum).
+  if constexpr (kTau)
+    for (int i : lanes4::kLimbHinges) project_onto_subspace(kSegmentLayout[i], d.motion_subspace[i], d.scratch_force[i], tau);
+  backward_limbs(d, lanes4::kLimbHinges);
+  if constexpr (kTau)
+    for (int i : lanes4::kLimbBalls) project_onto_subspace(kSegmentLayout[i], d.motion_subspace[i], d.scratch_force[i], tau);
+  backward_limbs(d, lanes4::kLimbBalls);
+  for (int i = lanes4::kTrunkSegments - 1; i >= 0; --i) {
+    if constexpr (kTau) project_onto_subspace(kSegmentLayout[i], d.motion_subspace[i], d.scratch_force[i], tau);
+    backward_segment(d, i);
   }
 }
 
@@ -79,8 +165,8 @@ void compute_bias_forces(const OccupantModel& model, OccupantData& d, const Vec3
 
 void compute_accelerations_and_reactions(const OccupantModel& model, OccupantData& d,
                                          const Vec3& gravity) {
-  VecV tau;
-  compute_inverse_dynamics(model, d, d.vdot, gravity, tau);
+  VecV unused;  // the generalised forces are not needed here
+  newton_euler<false, false>(model, d, d.vdot, gravity, unused);
   for (int i = 0; i < kNumSegments; ++i) {
     const Vec6& a = d.scratch_acc[i];
     const Vec6& v = d.body_velocity[i];

@@ -5,17 +5,7 @@
 
 #include "dynamics/spatial.hpp"
 #include "dynamics/subspace_dot.hpp"
-
-// The packs here are GCC vectors of four doubles; in a build without -mavx GCC and clang warn that
-// passing them by value would change the ABI (-Wpsabi). Every such function is file-local and
-// inlined, so no ABI is involved. GCC emits the note when it generates code, at the end of the
-// translation unit, so the setting is not popped: it stays off for the rest of this unity file,
-// whose other sources pass no vector types.
-#if defined(__clang__)
-#pragma clang diagnostic ignored "-Wpsabi"
-#elif defined(__GNUC__)
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
+#include "math/pack4.hpp"
 
 namespace seatsim {
 
@@ -62,8 +52,10 @@ inline void crba_walk(OccupantData& d, MatV& h, int vi, Eigen::Matrix<double, 6,
 // (p0 + p1) + p2, and row 2 as a scalar reduction, p0 + (p1 + p2); the cross product is
 // Eigen's (a1 b2 - a2 b1, a2 b0 - a0 b2, a0 b1 - a1 b0); subspace_dot's sums as in
 // subspace_dot.hpp. tests/dynamics/crba_packed_test.cpp holds the unpacked walk to compare with.
-using Pack4 = double __attribute__((vector_size(32)));
-inline Pack4 broadcast(double a) { return Pack4{a, a, a, a}; }
+using pack4::broadcast;
+using pack4::column_pack;
+using pack4::Pack4;
+using pack4::vec3_pack;
 
 // Lane 3: the F column of the segment's hinge child (the neck on the chest, a forearm on its upper
 // arm, a lower leg on its thigh), which from the parent's frame on walks the same path to the root
@@ -233,10 +225,7 @@ inline Pack4 product_column(const Pack4& a0, const Pack4& a1, const Pack4& a2, d
   const Pack4 row2 = x0 + (x1 + x2);
   return __builtin_shufflevector(rows01, row2, 0, 1, 6, 3);
 }
-// Lane 3 is never read; it repeats lane 2 (a zero there makes GCC emit a register-to-register
-// VEX vmovq that valgrind 3.19, which measures this code, cannot decode).
-inline Pack4 column_pack(const Mat3& a, int c) { return Pack4{a(0, c), a(1, c), a(2, c), a(2, c)}; }
-inline Pack4 vector_pack(const Vec3& a) { return Pack4{a.x(), a.y(), a.z(), a.z()}; }
+// (column_pack and vec3_pack: lane 3 repeats lane 2, math/pack4.hpp.)
 constexpr Pack4 kUnitColumn[3] = {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}};
 
 // out += E Ibar E^T + shift 1 - m r r^T - r hp^T - hp r^T, column by column in packs, each entry
@@ -251,7 +240,7 @@ inline void add_shifted_inertia(const Mat3& e, const Mat3& ibar, const Vec3& r, 
   const Pack4 e0 = column_pack(e, 0), e1 = column_pack(e, 1), e2 = column_pack(e, 2);
   Pack4 t[3];  // e * ibar
   for (int c = 0; c < 3; ++c) t[c] = product_column(e0, e1, e2, ibar(0, c), ibar(1, c), ibar(2, c));
-  const Pack4 rv = vector_pack(r), hv = vector_pack(hp), mr = broadcast(m) * rv;
+  const Pack4 rv = vec3_pack(r), hv = vec3_pack(hp), mr = broadcast(m) * rv;
   for (int c = 0; c < 3; ++c) {
     const Pack4 rirt = product_column(t[0], t[1], t[2], e(c, 0), e(c, 1), e(c, 2));
     const Pack4 shifted =
