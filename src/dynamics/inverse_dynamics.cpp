@@ -58,20 +58,26 @@ inline void forward_segment(const OccupantModel& model, OccupantData& d, [[maybe
   d.scratch_force[i] = f;
 }
 
-// The limbs four at a time (lanes4.hpp; the same groups as compute_kinematics): each lane the
-// operations of forward_segment for its segment, in its order.
+// The limbs four at a time (lanes4.hpp; the groups of compute_kinematics): the upper arms and
+// thighs, then the forearm or lower leg on each (whose parents are the ball lanes themselves, so
+// accelerations and forces pass between the two groups in the packs). Each lane gets the
+// operations of forward_segment, project_onto_subspace and force_to_parent for its segment, in
+// their order.
+struct LimbPass {
+  lanes4::M3 e;
+  lanes4::V3 r, aw, au, fw, fu;  // iX_p, acceleration and force (angular, linear)
+};
 
 template <bool kZeroVdot, int kNvLimb>
-inline void forward_limbs(const OccupantModel& model, OccupantData& d, [[maybe_unused]] const VecV& vdot,
-                          const Vec3& gravity, const lanes4::Segments& seg) {
+inline LimbPass forward_limbs(const OccupantModel& model, OccupantData& d, [[maybe_unused]] const VecV& vdot,
+                              const Vec3& gravity, const lanes4::Segments& seg, const lanes4::V3& pw,
+                              const lanes4::V3& pu) {
   using namespace lanes4;
-  Segments par;
   V3 inertia, w_ext_m, w_ext_f;
   Pack4 mass;
   for (int l = 0; l < 4; ++l) {
     const int i = seg[l];
     const SegmentProperties& sp = model.segments[i];
-    par[l] = kSegmentLayout[i].parent;
     mass[l] = sp.mass;
     for (int k = 0; k < 3; ++k) {
       inertia.c[k][l] = sp.inertia[k];
@@ -79,44 +85,86 @@ inline void forward_limbs(const OccupantModel& model, OccupantData& d, [[maybe_u
       w_ext_f.c[k][l] = d.external_force[i][k] + sp.mass * gravity[k];
     }
   }
-  const M3 e = gather_m3(d.joint_rotation, seg);
-  const V3 r = gather3(d.joint_offset, seg);
-  const V3 wp = gather3(d.scratch_acc, par, 0), up = gather3(d.scratch_acc, par, 3);
-  V3 aw = gather3(d.velocity_bias, seg, 0) + transpose_times(e, wp);
-  V3 au = gather3(d.velocity_bias, seg, 3) + transpose_times(e, up - cross(r, wp));
+  LimbPass p;
+  p.e = gather_m3(d.joint_rotation, seg);
+  p.r = gather3(d.joint_offset, seg);
+  p.aw = gather3(d.velocity_bias, seg, 0) + transpose_times(p.e, pw);
+  p.au = gather3(d.velocity_bias, seg, 3) + transpose_times(p.e, pu - cross(p.r, pw));
   if constexpr (!kZeroVdot) {
     for (int k = 0; k < kNvLimb; ++k) {
       Pack4 qdd;
       for (int l = 0; l < 4; ++l) qdd[l] = vdot[kSegmentLayout[seg[l]].v_index + k];
-      aw = aw + qdd * gather3(d.motion_subspace, seg, 6 * k);
-      au = au + qdd * gather3(d.motion_subspace, seg, 6 * k + 3);
+      p.aw = p.aw + qdd * gather3(d.motion_subspace, seg, 6 * k);
+      p.au = p.au + qdd * gather3(d.motion_subspace, seg, 6 * k + 3);
     }
   }
-  scatter3(d.scratch_acc, seg, aw, 0);
-  scatter3(d.scratch_acc, seg, au, 3);
+  scatter3(d.scratch_acc, seg, p.aw, 0);
+  scatter3(d.scratch_acc, seg, p.au, 3);
   const V3 vw = gather3(d.body_velocity, seg, 0), vu = gather3(d.body_velocity, seg, 3);
   const V3 ivw = {{inertia.c[0] * vw.c[0], inertia.c[1] * vw.c[1], inertia.c[2] * vw.c[2]}};
   const V3 ivu = mass * vu;
-  const V3 fw0 = {{inertia.c[0] * aw.c[0], inertia.c[1] * aw.c[1], inertia.c[2] * aw.c[2]}};
-  const V3 fu0 = mass * au;
+  const V3 fw0 = {{inertia.c[0] * p.aw.c[0], inertia.c[1] * p.aw.c[1], inertia.c[2] * p.aw.c[2]}};
+  const V3 fu0 = mass * p.au;
   const M3 rot = gather_m3(d.rotation, seg);
-  const V3 fw = (fw0 + (cross(vw, ivw) + cross(vu, ivu))) - transpose_times_plain(rot, w_ext_m);
-  const V3 fu = (fu0 + cross(vw, ivu)) - transpose_times_plain(rot, w_ext_f);
-  scatter3(d.scratch_force, seg, fw, 0);
-  scatter3(d.scratch_force, seg, fu, 3);
+  p.fw = (fw0 + (cross(vw, ivw) + cross(vu, ivu))) - transpose_times_plain(rot, w_ext_m);
+  p.fu = (fu0 + cross(vw, ivu)) - transpose_times_plain(rot, w_ext_f);
+  return p;
 }
 
-// Backward pass of the four limbs of a group: iX_p^T f_i for each, as force_to_parent computes
-// it, added to the parents in the order of the descending loop (the last lane first).
-inline void backward_limbs(OccupantData& d, const lanes4::Segments& seg) {
+// iX_p^T f as force_to_parent computes it: [E n + r x (E f); E f].
+inline void force_to_parent(const LimbPass& p, lanes4::V3& top, lanes4::V3& fp) {
   using namespace lanes4;
-  const M3 e = gather_m3(d.joint_rotation, seg);
-  const V3 r = gather3(d.joint_offset, seg);
-  const V3 fw = gather3(d.scratch_force, seg, 0), fu = gather3(d.scratch_force, seg, 3);
-  const V3 fp = times(e, fu);
-  const V3 top = times(e, fw) + cross(r, fp);
+  fp = times(p.e, p.fu);
+  top = times(p.e, p.fw) + cross(p.r, fp);
+}
+
+template <bool kZeroVdot, bool kTau>
+inline void limbs_newton_euler(const OccupantModel& model, OccupantData& d, const VecV& vdot,
+                               const Vec3& gravity, [[maybe_unused]] VecV& tau) {
+  using namespace lanes4;
+  const Segments& sb = kLimbBalls;
+  const Segments& sh = kLimbHinges;
+  Segments par;
+  for (int l = 0; l < 4; ++l) par[l] = kSegmentLayout[sb[l]].parent;
+  LimbPass upper = forward_limbs<kZeroVdot, 3>(model, d, vdot, gravity, sb, gather3(d.scratch_acc, par, 0),
+                                               gather3(d.scratch_acc, par, 3));
+  const LimbPass lower = forward_limbs<kZeroVdot, 1>(model, d, vdot, gravity, sh, upper.aw, upper.au);
+  scatter3(d.scratch_force, sh, lower.fw, 0);
+  scatter3(d.scratch_force, sh, lower.fu, 3);
+  // Backward: the hinges' tau = S^T f (subspace_dot<1>: f1 + (s3 f3 + s5 f5)), their forces into
+  // the ball lanes.
+  if constexpr (kTau) {
+    const Pack4 s3 = gather(d.motion_subspace, sh, 3), s5 = gather(d.motion_subspace, sh, 5);
+    const Pack4 t = lower.fw.c[1] + (s3 * lower.fu.c[0] + s5 * lower.fu.c[2]);
+    for (int l = 0; l < 4; ++l) tau[kSegmentLayout[sh[l]].v_index] = t[l];
+  }
+  V3 top, fp;
+  force_to_parent(lower, top, fp);
+  upper.fw = upper.fw + top;
+  upper.fu = upper.fu + fp;
+  scatter3(d.scratch_force, sb, upper.fw, 0);
+  scatter3(d.scratch_force, sb, upper.fu, 3);
+  // The balls' tau (subspace_dot<3> on S = [1; [b]x]: columns (0, s4, s5), (s3, 0, s5), (s3, s4, 0)
+  // of the lower block), then their forces into the trunk, the last lane first.
+  if constexpr (kTau) {
+    const Pack4 s40 = gather(d.motion_subspace, sb, 4), s50 = gather(d.motion_subspace, sb, 5);
+    const Pack4 s31 = gather(d.motion_subspace, sb, 9), s51 = gather(d.motion_subspace, sb, 11);
+    const Pack4 s32 = gather(d.motion_subspace, sb, 15), s42 = gather(d.motion_subspace, sb, 16);
+    const V3& fw = upper.fw;
+    const V3& fu = upper.fu;
+    const Pack4 t0 = (fw.c[0] + s40 * fu.c[1]) + s50 * fu.c[2];
+    const Pack4 t1 = fw.c[1] + (s31 * fu.c[0] + s51 * fu.c[2]);
+    const Pack4 t2 = (fw.c[2] + s42 * fu.c[1]) + s32 * fu.c[0];
+    for (int l = 0; l < 4; ++l) {
+      const int v = kSegmentLayout[sb[l]].v_index;
+      tau[v] = t0[l];
+      tau[v + 1] = t1[l];
+      tau[v + 2] = t2[l];
+    }
+  }
+  force_to_parent(upper, top, fp);
   for (int l = 3; l >= 0; --l) {
-    Vec6& f = d.scratch_force[kSegmentLayout[seg[l]].parent];
+    Vec6& f = d.scratch_force[par[l]];
     for (int k = 0; k < 3; ++k) {
       f[k] += top.c[k][l];
       f[3 + k] += fp.c[k][l];
@@ -134,18 +182,10 @@ inline void backward_segment(OccupantData& d, int i) {
 template <bool kZeroVdot, bool kTau = true>
 void newton_euler(const OccupantModel& model, OccupantData& d, const VecV& vdot, const Vec3& gravity,
                   [[maybe_unused]] VecV& tau) {
-  // Forward pass: the trunk, the upper arms and thighs, the forearms and lower legs.
+  // Forward pass: the trunk, then the limbs, and their backward pass (leaves first: the
+  // descending loop's order for every parent's sum); then the trunk's.
   for (int i = 0; i < lanes4::kTrunkSegments; ++i) forward_segment<kZeroVdot>(model, d, vdot, gravity, i);
-  forward_limbs<kZeroVdot, 3>(model, d, vdot, gravity, lanes4::kLimbBalls);
-  forward_limbs<kZeroVdot, 1>(model, d, vdot, gravity, lanes4::kLimbHinges);
-  // Backward pass: tau_i = S_i^T f_i once f_i is complete; f_p += iX_p^T f_i, leaves first (the
-  // descending loop's order for every parent's sum).
-  if constexpr (kTau)
-    for (int i : lanes4::kLimbHinges) project_onto_subspace(kSegmentLayout[i], d.motion_subspace[i], d.scratch_force[i], tau);
-  backward_limbs(d, lanes4::kLimbHinges);
-  if constexpr (kTau)
-    for (int i : lanes4::kLimbBalls) project_onto_subspace(kSegmentLayout[i], d.motion_subspace[i], d.scratch_force[i], tau);
-  backward_limbs(d, lanes4::kLimbBalls);
+  limbs_newton_euler<kZeroVdot, kTau>(model, d, vdot, gravity, tau);
   for (int i = lanes4::kTrunkSegments - 1; i >= 0; --i) {
     if constexpr (kTau) project_onto_subspace(kSegmentLayout[i], d.motion_subspace[i], d.scratch_force[i], tau);
     backward_segment(d, i);

@@ -70,67 +70,112 @@ void segment_kinematics(const OccupantModel& model, OccupantData& d, int i) {
   d.velocity[i] = d.rotation[i] * d.body_velocity[i].tail<3>();
 }
 
-// The limbs four at a time (lanes4.hpp): the upper arms and thighs (ball joints), then the
-// forearms and lower legs (hinges), each lane the operations of segment_kinematics for its segment.
+// The limbs four at a time (lanes4.hpp): the upper arms and thighs (ball joints on the trunk),
+// then the forearm or lower leg on each of them (hinges), each lane the operations of
+// segment_kinematics for its segment, in its order; the hinges' parents are the ball lanes
+// themselves, so their motion is used straight from the packs.
+struct LimbMotion {
+  lanes4::M3 rotation;
+  lanes4::V3 position, w, u;  // CoM position (world), spatial velocity (body axes)
+};
 
-template <JointType kType>
-void limb_kinematics(const OccupantModel& model, OccupantData& d, const lanes4::Segments& seg) {
+// Everything of segment_kinematics after E and S for four segments: r = in_parent - E b;
+// R = R_p E; x = x_p + R_p r; v = [E^T w_p; E^T (u_p - r x w_p)] + v_J; c = v x v_J; R w, R u.
+[[gnu::always_inline]] inline LimbMotion limb_motion(OccupantData& d, const lanes4::Segments& seg, const lanes4::M3& e,
+                              const lanes4::V3& b, const lanes4::V3& in_parent, const lanes4::V3& jw,
+                              const lanes4::V3& ju, const LimbMotion& parent) {
   using namespace lanes4;
+  const V3 r = in_parent - times(e, b);
+  scatter3(d.joint_offset, seg, r);
+  LimbMotion m;
+  m.rotation = times(parent.rotation, e);
+  scatter_m3(d.rotation, seg, m.rotation);
+  m.position = parent.position + times(parent.rotation, r);
+  scatter3(d.position, seg, m.position);
+  m.w = transpose_times(e, parent.w) + jw;
+  m.u = transpose_times(e, parent.u - cross(r, parent.w)) + ju;
+  scatter3(d.body_velocity, seg, m.w, 0);
+  scatter3(d.body_velocity, seg, m.u, 3);
+  // S is constant in body axes, so the velocity-product term is v_i x (S qdot).
+  scatter3(d.velocity_bias, seg, cross(m.w, jw), 0);
+  scatter3(d.velocity_bias, seg, cross(m.w, ju) + cross(m.u, jw), 3);
+  scatter3(d.angular_velocity, seg, times(m.rotation, m.w));
+  scatter3(d.velocity, seg, times(m.rotation, m.u));
+  return m;
+}
+
+void limb_kinematics(const OccupantModel& model, OccupantData& d) {
+  using namespace lanes4;
+  // Ball joints: E from the normalised quaternion (Eigen's toRotationMatrix, lane by lane).
+  const Segments& sb = kLimbBalls;
   Segments par;
-  V3 b, ip, jw, ju;  // in_child, in_parent, v_J = S qdot (angular, linear)
+  V3 b, ip, jw;
+  Pack4 qw, qx, qy, qz;
   for (int l = 0; l < 4; ++l) {
-    const int i = seg[l];
+    const int i = sb[l];
     const SegmentLayout& L = kSegmentLayout[i];
     const JointGeometry& g = model.joints[i - 1];
     par[l] = L.parent;
+    const Quat qn = quat_at(d.q, L.q_index).normalized();
+    qw[l] = qn.w();
+    qx[l] = qn.x();
+    qy[l] = qn.y();
+    qz[l] = qn.z();
     for (int k = 0; k < 3; ++k) {
       b.c[k][l] = g.in_child[k];
       ip.c[k][l] = g.in_parent[k];
+      jw.c[k][l] = d.v[L.v_index + k];
     }
     Mat6& s = d.motion_subspace[i];
-    if constexpr (kType == JointType::kBall) {
-      d.joint_rotation[i] = quat_at(d.q, L.q_index).normalized().toRotationMatrix();
-      s.block<3, 3>(0, 0).setIdentity();
-      s.block<3, 3>(3, 0) = skew(g.in_child);  // rotation about the joint centre b: v = b x w
-      for (int k = 0; k < 3; ++k) jw.c[k][l] = d.v[L.v_index + k];
-    } else {
-      d.joint_rotation[i] = rotation_y(d.q[L.q_index]);
-      const Vec3 ey = Vec3::UnitY();
-      s.col(0).head<3>() = ey;
-      s.col(0).tail<3>() = g.in_child.cross(ey);
-      const double qd = d.v[L.v_index];
-      for (int k = 0; k < 3; ++k) {
-        jw.c[k][l] = s(k, 0) * qd;
-        ju.c[k][l] = s(3 + k, 0) * qd;
-      }
+    s.block<3, 3>(0, 0).setIdentity();
+    s.block<3, 3>(3, 0) = skew(g.in_child);  // rotation about the joint centre b: v = b x w
+  }
+  const M3 e = quat_rotation(qw, qx, qy, qz);
+  scatter_m3(d.joint_rotation, sb, e);
+  LimbMotion trunk;  // the parents' motion
+  trunk.rotation = gather_m3(d.rotation, par);
+  trunk.position = gather3(d.position, par);
+  trunk.w = gather3(d.body_velocity, par, 0);
+  trunk.u = gather3(d.body_velocity, par, 3);
+  const LimbMotion upper = limb_motion(d, sb, e, b, ip, jw, cross(b, jw), trunk);
+
+  // Hinges about y: E = [c 0 s; 0 1 0; -s 0 c] (rotation_y, stored lane by lane: a pack store
+  // of its zeros is a register vmovq that valgrind 3.19 cannot decode), S = [e_y; b x e_y].
+  const Segments& sh = kLimbHinges;
+  V3 bh, iph, jwh, juh;
+  Pack4 cs, sn;
+  for (int l = 0; l < 4; ++l) {
+    const int i = sh[l];
+    const SegmentLayout& L = kSegmentLayout[i];
+    const JointGeometry& g = model.joints[i - 1];
+    const Mat3& e = d.joint_rotation[i] = rotation_y(d.q[L.q_index]);
+    cs[l] = e(0, 0);
+    sn[l] = e(0, 2);
+    Mat6& s = d.motion_subspace[i];
+    const Vec3 ey = Vec3::UnitY();
+    s.col(0).head<3>() = ey;
+    s.col(0).tail<3>() = g.in_child.cross(ey);
+    const double qd = d.v[L.v_index];
+    for (int k = 0; k < 3; ++k) {
+      bh.c[k][l] = g.in_child[k];
+      iph.c[k][l] = g.in_parent[k];
+      jwh.c[k][l] = s(k, 0) * qd;
+      juh.c[k][l] = s(3 + k, 0) * qd;
     }
   }
-  if constexpr (kType == JointType::kBall) ju = cross(b, jw);
-  const M3 e = gather_m3(d.joint_rotation, seg);
-  const V3 r = ip - times(e, b);
-  scatter3(d.joint_offset, seg, r);
-  const M3 rp = gather_m3(d.rotation, par);
-  const M3 ri = times(rp, e);
-  scatter_m3(d.rotation, seg, ri);
-  scatter3(d.position, seg, gather3(d.position, par) + times(rp, r));
-  const V3 wp = gather3(d.body_velocity, par, 0), up = gather3(d.body_velocity, par, 3);
-  const V3 wi = transpose_times(e, wp) + jw;
-  const V3 ui = transpose_times(e, up - cross(r, wp)) + ju;
-  scatter3(d.body_velocity, seg, wi, 0);
-  scatter3(d.body_velocity, seg, ui, 3);
-  // S is constant in body axes, so the velocity-product term is v_i x (S qdot).
-  scatter3(d.velocity_bias, seg, cross(wi, jw), 0);
-  scatter3(d.velocity_bias, seg, cross(wi, ju) + cross(ui, jw), 3);
-  scatter3(d.angular_velocity, seg, times(ri, wi));
-  scatter3(d.velocity, seg, times(ri, ui));
+  M3 eh;
+  const Pack4 zero = pack4::broadcast(0.0), one = pack4::broadcast(1.0);
+  eh.a[0][0] = cs, eh.a[0][1] = zero, eh.a[0][2] = sn;
+  eh.a[1][0] = zero, eh.a[1][1] = one, eh.a[1][2] = zero;
+  eh.a[2][0] = -sn, eh.a[2][1] = zero, eh.a[2][2] = cs;
+  limb_motion(d, sh, eh, bh, iph, jwh, juh, upper);
 }
 
 }  // namespace
 
 void compute_kinematics(const OccupantModel& model, OccupantData& d) {
   for (int i = 0; i < lanes4::kTrunkSegments; ++i) segment_kinematics(model, d, i);
-  limb_kinematics<JointType::kBall>(model, d, lanes4::kLimbBalls);
-  limb_kinematics<JointType::kHinge>(model, d, lanes4::kLimbHinges);
+  limb_kinematics(model, d);
 }
 
 void compute_position_derivative(const OccupantModel&, const VecQ& q, const VecV& v,

@@ -111,6 +111,25 @@ inline V3 transpose_times_plain(const M3& m, const V3& x) {
   }
   return out;
 }
+// The rotation matrix of four unit quaternions (w, x, y, z): Eigen's toRotationMatrix.
+inline M3 quat_rotation(const Pack4& w, const Pack4& x, const Pack4& y, const Pack4& z) {
+  const Pack4 two = pack4::broadcast(2.0), one = pack4::broadcast(1.0);
+  const Pack4 tx = two * x, ty = two * y, tz = two * z;
+  const Pack4 twx = tx * w, twy = ty * w, twz = tz * w;
+  const Pack4 txx = tx * x, txy = ty * x, txz = tz * x;
+  const Pack4 tyy = ty * y, tyz = tz * y, tzz = tz * z;
+  M3 m;
+  m.a[0][0] = one - (tyy + tzz);
+  m.a[0][1] = txy - twz;
+  m.a[0][2] = txz + twy;
+  m.a[1][0] = txy + twz;
+  m.a[1][1] = one - (txx + tzz);
+  m.a[1][2] = tyz - twx;
+  m.a[2][0] = txz - twy;
+  m.a[2][1] = tyz + twx;
+  m.a[2][2] = one - (txx + tyy);
+  return m;
+}
 inline V3 cross(const V3& a, const V3& b) {
   return {{a.c[1] * b.c[2] - a.c[2] * b.c[1], a.c[2] * b.c[0] - a.c[0] * b.c[2], a.c[0] * b.c[1] - a.c[1] * b.c[0]}};
 }

@@ -163,11 +163,14 @@ inline void crba_segment3(OccupantData& d, MatV& h, double m, const Vec3& c1, co
   f.row[0] = row_of(ibar, 0) + (cy * b2 - cz * b1);
   f.row[1] = row_of(ibar, 1) + (cz * b0 - cx * b2);
   f.row[2] = row_of(ibar, 2) + (cx * b1 - cy * b0);
-  // Rows of [c1]x: (0, -cz, cy), (cz, 0, -cx), (-cy, cx, 0).
+  // Rows of [c1]x: (0, -cz, cy), (cz, 0, -cx), (-cy, cx, 0). Where [c1]x has its zero the lane
+  // keeps m S_bot unchanged (x - (+0) = x exactly), blended in rather than subtracted: a pack
+  // literal with a 0.0 lane makes GCC emit a register vmovq that valgrind 3.19 cannot decode.
   const Pack4 mm = broadcast(m);
-  f.row[3] = mm * b0 - Pack4{0.0, -c1.z(), c1.y(), c1.y()};
-  f.row[4] = mm * b1 - Pack4{c1.z(), 0.0, -c1.x(), -c1.x()};
-  f.row[5] = mm * b2 - Pack4{-c1.y(), c1.x(), 0.0, 0.0};
+  const Pack4 t0 = mm * b0, t1 = mm * b1, t2 = mm * b2;
+  f.row[3] = __builtin_shufflevector(t0 - Pack4{-c1.z(), -c1.z(), c1.y(), c1.y()}, t0, 4, 1, 2, 3);
+  f.row[4] = __builtin_shufflevector(t1 - Pack4{c1.z(), c1.z(), -c1.x(), -c1.x()}, t1, 0, 5, 2, 3);
+  f.row[5] = __builtin_shufflevector(t2 - Pack4{-c1.y(), c1.x(), c1.x(), c1.x()}, t2, 0, 1, 6, 7);
   for (int r = 0; r < 3; ++r) {
     const Pack4 x = subspace_dot_rows<3>(s, r, f);
     for (int c = 0; c < 3; ++c)
