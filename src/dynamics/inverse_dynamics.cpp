@@ -64,11 +64,12 @@ inline void forward_segment(const OccupantModel& model, OccupantData& d, [[maybe
 // operations of forward_segment, project_onto_subspace and force_to_parent for its segment, in
 // their order.
 struct LimbPass {
-  lanes4::M3 e;
-  lanes4::V3 r, aw, au, fw, fu;  // iX_p, acceleration and force (angular, linear)
+  lanes4::M3 e, rot;                    // iX_p's rotation, the body's (body -> world)
+  lanes4::V3 r, vw, vu, aw, au, fw, fu;  // iX_p's offset, velocity, acceleration, force
 };
 
-template <bool kZeroVdot, int kNvLimb>
+// kOutputs: also keep what limb_outputs needs in the pass (else rot, vw and vu are left unset).
+template <bool kZeroVdot, int kNvLimb, bool kOutputs>
 inline LimbPass forward_limbs(const OccupantModel& model, OccupantData& d, [[maybe_unused]] const VecV& vdot,
                               const Vec3& gravity, const lanes4::Segments& seg, const lanes4::V3& pw,
                               const lanes4::V3& pu) {
@@ -108,6 +109,11 @@ inline LimbPass forward_limbs(const OccupantModel& model, OccupantData& d, [[may
   const M3 rot = gather_m3(d.rotation, seg);
   p.fw = (fw0 + (cross(vw, ivw) + cross(vu, ivu))) - transpose_times_plain(rot, w_ext_m);
   p.fu = (fu0 + cross(vw, ivu)) - transpose_times_plain(rot, w_ext_f);
+  if constexpr (kOutputs) {
+    p.rot = rot;
+    p.vw = vw;
+    p.vu = vu;
+  }
   return p;
 }
 
@@ -118,7 +124,30 @@ inline void force_to_parent(const LimbPass& p, lanes4::V3& top, lanes4::V3& fp) 
   top = times(p.e, p.fw) + cross(p.r, fp);
 }
 
-template <bool kZeroVdot, bool kTau>
+// compute_accelerations_and_reactions' outputs of four limbs from their final pass (see there).
+inline void limb_outputs(const OccupantModel& model, OccupantData& d, const lanes4::Segments& seg, const LimbPass& p) {
+  using namespace lanes4;
+  scatter3(d.body_acceleration, seg, p.aw, 0);
+  scatter3(d.body_acceleration, seg, p.au, 3);
+  const V3 ab = p.au + cross(p.vw, p.vu);
+  scatter3(d.acceleration_body, seg, ab);
+  scatter3(d.acceleration, seg, times(p.rot, ab));
+  scatter3(d.angular_acceleration, seg, times(p.rot, p.aw));
+  V3 b;
+  for (int l = 0; l < 4; ++l)
+    for (int k = 0; k < 3; ++k) b.c[k][l] = model.joints[seg[l] - 1].in_child[k];
+  const V3 moment = p.fw - cross(b, p.fu);
+  for (int l = 0; l < 4; ++l) {
+    JointReaction& jr = d.reaction[seg[l] - 1];
+    for (int k = 0; k < 3; ++k) {
+      jr.force[k] = p.fu.c[k][l];
+      jr.moment[k] = moment.c[k][l];
+    }
+  }
+}
+
+// kOutputs: also compute_accelerations_and_reactions' outputs of the limbs.
+template <bool kZeroVdot, bool kTau, bool kOutputs>
 inline void limbs_newton_euler(const OccupantModel& model, OccupantData& d, const VecV& vdot,
                                const Vec3& gravity, [[maybe_unused]] VecV& tau) {
   using namespace lanes4;
@@ -126,9 +155,9 @@ inline void limbs_newton_euler(const OccupantModel& model, OccupantData& d, cons
   const Segments& sh = kLimbHinges;
   Segments par;
   for (int l = 0; l < 4; ++l) par[l] = kSegmentLayout[sb[l]].parent;
-  LimbPass upper = forward_limbs<kZeroVdot, 3>(model, d, vdot, gravity, sb, gather3(d.scratch_acc, par, 0),
+  LimbPass upper = forward_limbs<kZeroVdot, 3, kOutputs>(model, d, vdot, gravity, sb, gather3(d.scratch_acc, par, 0),
                                                gather3(d.scratch_acc, par, 3));
-  const LimbPass lower = forward_limbs<kZeroVdot, 1>(model, d, vdot, gravity, sh, upper.aw, upper.au);
+  const LimbPass lower = forward_limbs<kZeroVdot, 1, kOutputs>(model, d, vdot, gravity, sh, upper.aw, upper.au);
   scatter3(d.scratch_force, sh, lower.fw, 0);
   scatter3(d.scratch_force, sh, lower.fu, 3);
   // Backward: the hinges' tau = S^T f (subspace_dot<1>: f1 + (s3 f3 + s5 f5)), their forces into
@@ -162,6 +191,10 @@ inline void limbs_newton_euler(const OccupantModel& model, OccupantData& d, cons
       tau[v + 2] = t2[l];
     }
   }
+  if constexpr (kOutputs) {
+    limb_outputs(model, d, sh, lower);
+    limb_outputs(model, d, sb, upper);
+  }
   force_to_parent(upper, top, fp);
   for (int l = 3; l >= 0; --l) {
     Vec6& f = d.scratch_force[par[l]];
@@ -178,14 +211,15 @@ inline void backward_segment(OccupantData& d, int i) {
     d.scratch_force[L.parent] += spatial::force_to_parent(d.joint_rotation[i], d.joint_offset[i], d.scratch_force[i]);
 }
 
-// kTau: also the generalised forces tau_i = S_i^T f_i (the reactions need only the forces).
-template <bool kZeroVdot, bool kTau = true>
+// kTau: also the generalised forces tau_i = S_i^T f_i (the reactions need only the forces);
+// kOutputs: compute_accelerations_and_reactions' outputs of the limbs.
+template <bool kZeroVdot, bool kTau = true, bool kOutputs = false>
 void newton_euler(const OccupantModel& model, OccupantData& d, const VecV& vdot, const Vec3& gravity,
                   [[maybe_unused]] VecV& tau) {
   // Forward pass: the trunk, then the limbs, and their backward pass (leaves first: the
   // descending loop's order for every parent's sum); then the trunk's.
   for (int i = 0; i < lanes4::kTrunkSegments; ++i) forward_segment<kZeroVdot>(model, d, vdot, gravity, i);
-  limbs_newton_euler<kZeroVdot, kTau>(model, d, vdot, gravity, tau);
+  limbs_newton_euler<kZeroVdot, kTau, kOutputs>(model, d, vdot, gravity, tau);
   for (int i = lanes4::kTrunkSegments - 1; i >= 0; --i) {
     if constexpr (kTau) project_onto_subspace(kSegmentLayout[i], d.motion_subspace[i], d.scratch_force[i], tau);
     backward_segment(d, i);
@@ -206,8 +240,9 @@ void compute_bias_forces(const OccupantModel& model, OccupantData& d, const Vec3
 void compute_accelerations_and_reactions(const OccupantModel& model, OccupantData& d,
                                          const Vec3& gravity) {
   VecV unused;  // the generalised forces are not needed here
-  newton_euler<false, false>(model, d, d.vdot, gravity, unused);
-  for (int i = 0; i < kNumSegments; ++i) {
+  // The limbs' outputs come out of the RNEA's packed pass (limb_outputs), the trunk's here.
+  newton_euler<false, false, true>(model, d, d.vdot, gravity, unused);
+  for (int i = 0; i < lanes4::kTrunkSegments; ++i) {
     const Vec6& a = d.scratch_acc[i];
     const Vec6& v = d.body_velocity[i];
     d.body_acceleration[i] = a;
@@ -218,7 +253,7 @@ void compute_accelerations_and_reactions(const OccupantModel& model, OccupantDat
   }
   // Force across joint j (parent on child, at the child CoM) moved to the joint centre b:
   // n_joint = n_com - b x f.
-  for (int j = 0; j < kNumJoints; ++j) {
+  for (int j = 0; j + 1 < lanes4::kTrunkSegments; ++j) {
     const int c = j + 1;
     const Vec6& f = d.scratch_force[c];
     const Vec3& b = model.joints[j].in_child;

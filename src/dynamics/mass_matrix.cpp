@@ -272,11 +272,20 @@ inline void crba_step(OccupantData& d, MatV& h, PendingColumns& pending) {
     constexpr int p = L.parent;
     const Mat3& e = d.joint_rotation[I];
     const Vec3& r = d.joint_offset[I];
-    const Vec3 hp = e * c1;
-    const double shift = m * r.squaredNorm() + 2.0 * r.dot(hp);
+    // hp = e c1, shift = m |r|^2 + 2 r.hp and the moment's m r + hp written out in Eigen's orders
+    // (a plain 3 x 3 matrix times a vector: rows 0 and 1 (p0 + p1) + p2, row 2 p0 + (p1 + p2);
+    // squaredNorm and dot (p0 + p1) + p2): the same results as those expressions, without their
+    // out-of-line calls.
+    const Vec3 hp((e(0, 0) * c1[0] + e(0, 1) * c1[1]) + e(0, 2) * c1[2],
+                  (e(1, 0) * c1[0] + e(1, 1) * c1[1]) + e(1, 2) * c1[2],
+                  e(2, 0) * c1[0] + (e(2, 1) * c1[1] + e(2, 2) * c1[2]));
+    const double rr = (r[0] * r[0] + r[1] * r[1]) + r[2] * r[2];
+    const double rh = (r[0] * hp[0] + r[1] * hp[1]) + r[2] * hp[2];
+    const double shift = m * rr + 2.0 * rh;
     add_shifted_inertia(e, ibar, r, hp, m, shift, d.scratch_inertia[p]);
     d.scratch_mass[p] += m;
-    d.scratch_moment[p] += m * r + hp;
+    Vec3& moment = d.scratch_moment[p];
+    for (int k = 0; k < 3; ++k) moment[k] += m * r[k] + hp[k];
   }
 }
 

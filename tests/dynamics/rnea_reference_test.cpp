@@ -5,6 +5,7 @@
 // checked against Kane's equations in equations_of_motion_test.cpp.)
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 #include "dynamics/inverse_dynamics.hpp"
@@ -67,7 +68,33 @@ void reference_newton_euler(const OccupantModel& model, OccupantData& d, [[maybe
   }
 }
 
+// compute_accelerations_and_reactions before (at 561ea26), unchanged but for the RNEA's name.
+void reference_accelerations_and_reactions(const OccupantModel& model, OccupantData& d, const Vec3& gravity) {
+  VecV tau;
+  reference_newton_euler<false>(model, d, d.vdot, gravity, tau);
+  for (int i = 0; i < kNumSegments; ++i) {
+    const Vec6& a = d.scratch_acc[i];
+    const Vec6& v = d.body_velocity[i];
+    d.body_acceleration[i] = a;
+    d.acceleration_body[i] = a.tail<3>() + v.head<3>().cross(v.tail<3>());
+    d.acceleration[i] = d.rotation[i] * d.acceleration_body[i];
+    d.angular_acceleration[i] = d.rotation[i] * a.head<3>();
+  }
+  for (int j = 0; j < kNumJoints; ++j) {
+    const int c = j + 1;
+    const Vec6& f = d.scratch_force[c];
+    const Vec3& b = model.joints[j].in_child;
+    d.reaction[j].force = f.tail<3>();
+    d.reaction[j].moment = f.head<3>() - b.cross(f.tail<3>());
+  }
+}
+
 // ---- end of the old RNEA ----
+
+template <typename M>
+bool same_bits(const M& a, const M& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
 
 TEST(RneaReference, BiasAndInverseDynamicsEqualTheOldRneaBitForBit) {
   int compared = 0;
@@ -107,6 +134,44 @@ TEST(RneaReference, BiasAndInverseDynamicsEqualTheOldRneaBitForBit) {
     }
   }
   EXPECT_EQ(compared, 15 * 2 * kNv);
+}
+
+// The reactions (the RNEA without its generalised forces, then the outputs) against the old ones,
+// every output bit for bit (memcmp: signed zeros too).
+TEST(RneaReference, AccelerationsAndReactionsEqualTheOldOnesBitForBit) {
+  int compared = 0;
+  for (unsigned seed = 1; seed <= 15; ++seed) {
+    const OccupantModel m = testing::make_random_model(seed + 40);
+    OccupantData d;
+    testing::set_random_state(d, seed + 900, seed % 4 == 0 ? 0.0 : 2.0);
+    compute_kinematics(m, d);
+    clear_external_wrenches(d);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int i = 0; i < kNumSegments; ++i)
+      add_wrench(d, i, 80.0 * Vec3(u(rng), u(rng), u(rng)), 6.0 * Vec3(u(rng), u(rng), u(rng)));
+    for (int k = 0; k < kNv; ++k) d.vdot[k] = 3.0 * u(rng);
+    const Vec3 g(0.7, -0.4, -kStandardGravity);
+    OccupantData ref = d;
+    reference_accelerations_and_reactions(m, ref, g);
+    compute_accelerations_and_reactions(m, d, g);
+    for (int i = 0; i < kNumSegments; ++i) {
+      EXPECT_TRUE(same_bits(d.body_acceleration[i], ref.body_acceleration[i])) << seed << " segment " << i;
+      EXPECT_TRUE(same_bits(d.acceleration_body[i], ref.acceleration_body[i])) << seed << " segment " << i;
+      EXPECT_TRUE(same_bits(d.acceleration[i], ref.acceleration[i])) << seed << " segment " << i;
+      EXPECT_TRUE(same_bits(d.angular_acceleration[i], ref.angular_acceleration[i])) << seed << " segment " << i;
+      EXPECT_TRUE(same_bits(d.scratch_force[i], ref.scratch_force[i])) << seed << " segment " << i;
+      EXPECT_TRUE(same_bits(d.scratch_acc[i], ref.scratch_acc[i])) << seed << " segment " << i;
+      compared += 4 * 3 + 2 * 6;
+    }
+    for (int j = 0; j < kNumJoints; ++j) {
+      EXPECT_TRUE(same_bits(d.reaction[j].force, ref.reaction[j].force)) << seed << " joint " << j;
+      EXPECT_TRUE(same_bits(d.reaction[j].moment, ref.reaction[j].moment)) << seed << " joint " << j;
+      compared += 6;
+    }
+    EXPECT_GT(d.reaction[0].force.norm(), 1.0);  // not vacuous
+  }
+  EXPECT_EQ(compared, 15 * (kNumSegments * 24 + kNumJoints * 6));
 }
 
 }  // namespace rnea_reference_test
