@@ -259,6 +259,22 @@ inline void solve_lt_step(const MatV& l, VecV& x) {
   axpy_minus_fixed<g>(x.data(), ci, xi);
   axpy_minus_fixed<e - s>(x.data() + s, ci + s, xi);
 }
+// xi -= c[j] x[j] for j = E - 1 down to S: the products four (two) at a time, being independent,
+// the differences one by one in that order, as the scalar loop takes them.
+template <int S, int E>
+inline void subtract_products_descending(double& xi, const double* c, const double* x) {
+  if constexpr (E - S >= 4) {
+    const Pack4 p = load_pack<Pack4>(c + E - 4) * load_pack<Pack4>(x + E - 4);
+    xi = (((xi - p[3]) - p[2]) - p[1]) - p[0];
+    subtract_products_descending<S, E - 4>(xi, c, x);
+  } else if constexpr (E - S >= 2) {
+    const Pack2 p = load_pack<Pack2>(c + E - 2) * load_pack<Pack2>(x + E - 2);
+    xi = (xi - p[1]) - p[0];
+    subtract_products_descending<S, E - 2>(xi, c, x);
+  } else if constexpr (E - S == 1) {
+    xi -= c[S] * x[S];
+  }
+}
 // x = L^-1 x for DOF I (ascending I), ancestors nearest first (descending index), the order of
 // the parent-link walk.
 template <int I>
@@ -266,8 +282,8 @@ inline void solve_l_step(const MatV& l, VecV& x) {
   constexpr int g = kAncestors.g[I], s = kAncestors.s[I], e = kAncestors.e[I];
   const double* ci = &l(0, I);
   double xi = x[I];
-  for (int j = e - 1; j >= s; --j) xi -= ci[j] * x[j];
-  for (int j = g - 1; j >= 0; --j) xi -= ci[j] * x[j];
+  subtract_products_descending<s, e>(xi, ci, x.data());
+  subtract_products_descending<0, g>(xi, ci, x.data());
   x[I] = xi / ci[I];
 }
 template <int... J>

@@ -16,7 +16,27 @@ namespace {
 template <int N, typename Derived>
 Eigen::Matrix<double, 3, N> cross_columns(const Vec3& a, const Eigen::MatrixBase<Derived>& b) {
   Eigen::Matrix<double, 3, N> out;
-  for (int c = 0; c < N; ++c) out.col(c) = a.cross(b.col(c));
+  // Eigen's cross product written out (a1 b2 - a2 b1, a2 b0 - a0 b2, a0 b1 - a1 b0): the same
+  // results without its out-of-line temporaries.
+  for (int c = 0; c < N; ++c) {
+    out(0, c) = a[1] * b(2, c) - a[2] * b(1, c);
+    out(1, c) = a[2] * b(0, c) - a[0] * b(2, c);
+    out(2, c) = a[0] * b(1, c) - a[1] * b(0, c);
+  }
+  return out;
+}
+
+// e x for a 3 x N block x, column by column in the order of Eigen's lazy 3 x 3 times 3 x N
+// product (rows 0 and 1 (p0 + p1) + p2, row 2 p0 + (p1 + p2)), without its temporaries.
+template <int N, typename Derived>
+Eigen::Matrix<double, 3, N> rotate_columns(const Mat3& e, const Eigen::MatrixBase<Derived>& x) {
+  Eigen::Matrix<double, 3, N> out;
+  for (int c = 0; c < N; ++c) {
+    const double x0 = x(0, c), x1 = x(1, c), x2 = x(2, c);
+    out(0, c) = (e(0, 0) * x0 + e(0, 1) * x1) + e(0, 2) * x2;
+    out(1, c) = (e(1, 0) * x0 + e(1, 1) * x1) + e(1, 2) * x2;
+    out(2, c) = e(2, 0) * x0 + (e(2, 1) * x1 + e(2, 2) * x2);
+  }
   return out;
 }
 
@@ -30,8 +50,8 @@ inline void crba_walk(OccupantData& d, MatV& h, int vi, Eigen::Matrix<double, 6,
     // H_ij = S_j^T (jX_i^T F).
     const Mat3& e = d.joint_rotation[J];
     const Vec3& r = d.joint_offset[J];
-    const Eigen::Matrix<double, 3, NL> fp = e * f.template bottomRows<3>();
-    f.template topRows<3>() = e * f.template topRows<3>() + cross_columns<NL>(r, fp);
+    const Eigen::Matrix<double, 3, NL> fp = rotate_columns<NL>(e, f.template bottomRows<3>());
+    f.template topRows<3>() = rotate_columns<NL>(e, f.template topRows<3>()) + cross_columns<NL>(r, fp);
     f.template bottomRows<3>() = fp;
     constexpr SegmentLayout P = kSegmentLayout[p];
     const Mat6& sp = d.motion_subspace[p];
