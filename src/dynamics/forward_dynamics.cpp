@@ -1,23 +1,12 @@
 #include "dynamics/forward_dynamics.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <utility>
 
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/joint_resistance.hpp"
 #include "dynamics/mass_matrix.hpp"
-
-// The packs here are GCC vectors of four doubles; in a build without -mavx GCC and clang warn that
-// passing them by value would change the ABI (-Wpsabi). Every such function is file-local and
-// inlined, so no ABI is involved. GCC emits the note when it generates code, at the end of the
-// translation unit, so the setting is not popped: it stays off for the rest of this unity file,
-// whose other sources pass no vector types.
-#if defined(__clang__)
-#pragma clang diagnostic ignored "-Wpsabi"
-#elif defined(__GNUC__)
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
+#include "math/pack4.hpp"
 
 namespace seatsim {
 
@@ -90,18 +79,10 @@ static_assert(ancestor_ranges_exact(), "a DOF's ancestors do not form two contig
 // element gets the one product and difference of the scalar loop (no FMA: -ffp-contract=off), so
 // the result is bit-for-bit that loop's. y and x never overlap (different columns, or a column
 // and the rhs). Loads and stores through memcpy: the columns are only 8-byte aligned.
-using Pack4 = double __attribute__((vector_size(32)));
-using Pack2 = double __attribute__((vector_size(16)));
-template <typename P>
-inline P load_pack(const double* p) {
-  P v;
-  std::memcpy(&v, p, sizeof(P));
-  return v;
-}
-template <typename P>
-inline void store_pack(double* p, const P& v) {
-  std::memcpy(p, &v, sizeof(P));
-}
+using pack4::load_pack;
+using pack4::Pack2;
+using pack4::Pack4;
+using pack4::store_pack;
 template <int N>
 inline void axpy_minus_fixed(double* __restrict__ y, const double* __restrict__ x, double a) {
   if constexpr (N >= 4) {
@@ -278,6 +259,22 @@ inline void solve_lt_step(const MatV& l, VecV& x) {
   axpy_minus_fixed<g>(x.data(), ci, xi);
   axpy_minus_fixed<e - s>(x.data() + s, ci + s, xi);
 }
+// xi -= c[j] x[j] for j = E - 1 down to S: the products four (two) at a time, being independent,
+// the differences one by one in that order, as the scalar loop takes them.
+template <int S, int E>
+inline void subtract_products_descending(double& xi, const double* c, const double* x) {
+  if constexpr (E - S >= 4) {
+    const Pack4 p = load_pack<Pack4>(c + E - 4) * load_pack<Pack4>(x + E - 4);
+    xi = (((xi - p[3]) - p[2]) - p[1]) - p[0];
+    subtract_products_descending<S, E - 4>(xi, c, x);
+  } else if constexpr (E - S >= 2) {
+    const Pack2 p = load_pack<Pack2>(c + E - 2) * load_pack<Pack2>(x + E - 2);
+    xi = (xi - p[1]) - p[0];
+    subtract_products_descending<S, E - 2>(xi, c, x);
+  } else if constexpr (E - S == 1) {
+    xi -= c[S] * x[S];
+  }
+}
 // x = L^-1 x for DOF I (ascending I), ancestors nearest first (descending index), the order of
 // the parent-link walk.
 template <int I>
@@ -285,8 +282,8 @@ inline void solve_l_step(const MatV& l, VecV& x) {
   constexpr int g = kAncestors.g[I], s = kAncestors.s[I], e = kAncestors.e[I];
   const double* ci = &l(0, I);
   double xi = x[I];
-  for (int j = e - 1; j >= s; --j) xi -= ci[j] * x[j];
-  for (int j = g - 1; j >= 0; --j) xi -= ci[j] * x[j];
+  subtract_products_descending<s, e>(xi, ci, x.data());
+  subtract_products_descending<0, g>(xi, ci, x.data());
   x[I] = xi / ci[I];
 }
 template <int... J>

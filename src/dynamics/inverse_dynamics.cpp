@@ -1,5 +1,6 @@
 #include "dynamics/inverse_dynamics.hpp"
 
+#include "dynamics/lanes4.hpp"
 #include "dynamics/spatial.hpp"
 #include "dynamics/subspace_dot.hpp"
 
@@ -29,40 +30,199 @@ inline Vec3 transpose_times(const Mat3& r, const Vec3& x) {
               r(0, 2) * x[0] + (r(1, 2) * x[1] + r(2, 2) * x[2]));
 }
 
-// kZeroVdot: vdot = 0 (the bias forces of forward dynamics), so the S vdot terms, exact zeros, are
-// left out.
+// Forward-pass step of segment i alone: a_i = iX_p a_p + S_i vdot_i + c_i;
+// f_i = I_i a_i + v_i x* I_i v_i - f_ext - f_g. kZeroVdot: vdot = 0 (the bias forces of forward
+// dynamics), so the S vdot terms, exact zeros, are left out.
 template <bool kZeroVdot>
-void newton_euler(const OccupantModel& model, OccupantData& d, [[maybe_unused]] const VecV& vdot, const Vec3& gravity, VecV& tau) {
-  // Forward pass: a_i = iX_p a_p + S_i vdot_i + c_i; f_i = I_i a_i + v_i x* I_i v_i - f_ext - f_g.
-  for (int i = 0; i < kNumSegments; ++i) {
-    const SegmentLayout& L = kSegmentLayout[i];
-    Vec6 a = d.velocity_bias[i];
-    if (L.parent >= 0)
-      a += spatial::motion_to_child(d.joint_rotation[i], d.joint_offset[i], d.scratch_acc[L.parent]);
-    if constexpr (!kZeroVdot)
-      for (int k = 0; k < L.nv; ++k) a += d.motion_subspace[i].col(k) * vdot[L.v_index + k];
-    d.scratch_acc[i] = a;
+inline void forward_segment(const OccupantModel& model, OccupantData& d, [[maybe_unused]] const VecV& vdot,
+                            const Vec3& gravity, int i) {
+  const SegmentLayout& L = kSegmentLayout[i];
+  Vec6 a = d.velocity_bias[i];
+  if (L.parent >= 0)
+    a += spatial::motion_to_child(d.joint_rotation[i], d.joint_offset[i], d.scratch_acc[L.parent]);
+  if constexpr (!kZeroVdot)
+    for (int k = 0; k < L.nv; ++k) a += d.motion_subspace[i].col(k) * vdot[L.v_index + k];
+  d.scratch_acc[i] = a;
 
+  const SegmentProperties& sp = model.segments[i];
+  const Vec6& v = d.body_velocity[i];
+  Vec6 iv;
+  iv << sp.inertia.cwiseProduct(v.head<3>()), sp.mass * v.tail<3>();
+  Vec6 f;
+  f << sp.inertia.cwiseProduct(a.head<3>()), sp.mass * a.tail<3>();
+  f += spatial::cross_force(v, iv);
+  // External wrench and weight, both given in world axes, moved into body axes (origin = CoM).
+  const Mat3& rot = d.rotation[i];
+  f.head<3>() -= transpose_times(rot, d.external_moment[i]);
+  f.tail<3>() -= transpose_times(rot, d.external_force[i] + sp.mass * gravity);
+  d.scratch_force[i] = f;
+}
+
+// The limbs four at a time (lanes4.hpp; the groups of compute_kinematics): the upper arms and
+// thighs, then the forearm or lower leg on each (whose parents are the ball lanes themselves, so
+// accelerations and forces pass between the two groups in the packs). Each lane gets the
+// operations of forward_segment, project_onto_subspace and force_to_parent for its segment, in
+// their order.
+struct LimbPass {
+  lanes4::M3 e, rot;                    // iX_p's rotation, the body's (body -> world)
+  lanes4::V3 r, vw, vu, aw, au, fw, fu;  // iX_p's offset, velocity, acceleration, force
+};
+
+// kOutputs: also keep what limb_outputs needs in the pass (else rot, vw and vu are left unset).
+template <bool kZeroVdot, int kNvLimb, bool kOutputs>
+inline LimbPass forward_limbs(const OccupantModel& model, OccupantData& d, [[maybe_unused]] const VecV& vdot,
+                              const Vec3& gravity, const lanes4::Segments& seg, const lanes4::V3& pw,
+                              const lanes4::V3& pu) {
+  using namespace lanes4;
+  V3 inertia, w_ext_m, w_ext_f;
+  Pack4 mass;
+  for (int l = 0; l < 4; ++l) {
+    const int i = seg[l];
     const SegmentProperties& sp = model.segments[i];
-    const Vec6& v = d.body_velocity[i];
-    Vec6 iv;
-    iv << sp.inertia.cwiseProduct(v.head<3>()), sp.mass * v.tail<3>();
-    Vec6 f;
-    f << sp.inertia.cwiseProduct(a.head<3>()), sp.mass * a.tail<3>();
-    f += spatial::cross_force(v, iv);
-    // External wrench and weight, both given in world axes, moved into body axes (origin = CoM).
-    const Mat3& rot = d.rotation[i];
-    f.head<3>() -= transpose_times(rot, d.external_moment[i]);
-    f.tail<3>() -= transpose_times(rot, d.external_force[i] + sp.mass * gravity);
-    d.scratch_force[i] = f;
+    mass[l] = sp.mass;
+    for (int k = 0; k < 3; ++k) {
+      inertia.c[k][l] = sp.inertia[k];
+      w_ext_m.c[k][l] = d.external_moment[i][k];
+      w_ext_f.c[k][l] = d.external_force[i][k] + sp.mass * gravity[k];
+    }
   }
-  // Backward pass: tau_i = S_i^T f_i; f_p += iX_p^T f_i.
-  for (int i = kNumSegments - 1; i >= 0; --i) {
-    const SegmentLayout& L = kSegmentLayout[i];
-    const Vec6& f = d.scratch_force[i];
-    project_onto_subspace(L, d.motion_subspace[i], f, tau);
-    if (L.parent >= 0)
-      d.scratch_force[L.parent] += spatial::force_to_parent(d.joint_rotation[i], d.joint_offset[i], f);
+  LimbPass p;
+  p.e = gather_m3(d.joint_rotation, seg);
+  p.r = gather3(d.joint_offset, seg);
+  p.aw = gather3(d.velocity_bias, seg, 0) + transpose_times(p.e, pw);
+  p.au = gather3(d.velocity_bias, seg, 3) + transpose_times(p.e, pu - cross(p.r, pw));
+  if constexpr (!kZeroVdot) {
+    for (int k = 0; k < kNvLimb; ++k) {
+      Pack4 qdd;
+      for (int l = 0; l < 4; ++l) qdd[l] = vdot[kSegmentLayout[seg[l]].v_index + k];
+      p.aw = p.aw + qdd * gather3(d.motion_subspace, seg, 6 * k);
+      p.au = p.au + qdd * gather3(d.motion_subspace, seg, 6 * k + 3);
+    }
+  }
+  scatter3(d.scratch_acc, seg, p.aw, 0);
+  scatter3(d.scratch_acc, seg, p.au, 3);
+  const V3 vw = gather3(d.body_velocity, seg, 0), vu = gather3(d.body_velocity, seg, 3);
+  const V3 ivw = {{inertia.c[0] * vw.c[0], inertia.c[1] * vw.c[1], inertia.c[2] * vw.c[2]}};
+  const V3 ivu = mass * vu;
+  const V3 fw0 = {{inertia.c[0] * p.aw.c[0], inertia.c[1] * p.aw.c[1], inertia.c[2] * p.aw.c[2]}};
+  const V3 fu0 = mass * p.au;
+  const M3 rot = gather_m3(d.rotation, seg);
+  p.fw = (fw0 + (cross(vw, ivw) + cross(vu, ivu))) - transpose_times_plain(rot, w_ext_m);
+  p.fu = (fu0 + cross(vw, ivu)) - transpose_times_plain(rot, w_ext_f);
+  if constexpr (kOutputs) {
+    p.rot = rot;
+    p.vw = vw;
+    p.vu = vu;
+  }
+  return p;
+}
+
+// iX_p^T f as force_to_parent computes it: [E n + r x (E f); E f].
+inline void force_to_parent(const LimbPass& p, lanes4::V3& top, lanes4::V3& fp) {
+  using namespace lanes4;
+  fp = times(p.e, p.fu);
+  top = times(p.e, p.fw) + cross(p.r, fp);
+}
+
+// compute_accelerations_and_reactions' outputs of four limbs from their final pass (see there).
+inline void limb_outputs(const OccupantModel& model, OccupantData& d, const lanes4::Segments& seg, const LimbPass& p) {
+  using namespace lanes4;
+  scatter3(d.body_acceleration, seg, p.aw, 0);
+  scatter3(d.body_acceleration, seg, p.au, 3);
+  const V3 ab = p.au + cross(p.vw, p.vu);
+  scatter3(d.acceleration_body, seg, ab);
+  scatter3(d.acceleration, seg, times(p.rot, ab));
+  scatter3(d.angular_acceleration, seg, times(p.rot, p.aw));
+  V3 b;
+  for (int l = 0; l < 4; ++l)
+    for (int k = 0; k < 3; ++k) b.c[k][l] = model.joints[seg[l] - 1].in_child[k];
+  const V3 moment = p.fw - cross(b, p.fu);
+  for (int l = 0; l < 4; ++l) {
+    JointReaction& jr = d.reaction[seg[l] - 1];
+    for (int k = 0; k < 3; ++k) {
+      jr.force[k] = p.fu.c[k][l];
+      jr.moment[k] = moment.c[k][l];
+    }
+  }
+}
+
+// kOutputs: also compute_accelerations_and_reactions' outputs of the limbs.
+template <bool kZeroVdot, bool kTau, bool kOutputs>
+inline void limbs_newton_euler(const OccupantModel& model, OccupantData& d, const VecV& vdot,
+                               const Vec3& gravity, [[maybe_unused]] VecV& tau) {
+  using namespace lanes4;
+  const Segments& sb = kLimbBalls;
+  const Segments& sh = kLimbHinges;
+  Segments par;
+  for (int l = 0; l < 4; ++l) par[l] = kSegmentLayout[sb[l]].parent;
+  LimbPass upper = forward_limbs<kZeroVdot, 3, kOutputs>(model, d, vdot, gravity, sb, gather3(d.scratch_acc, par, 0),
+                                               gather3(d.scratch_acc, par, 3));
+  const LimbPass lower = forward_limbs<kZeroVdot, 1, kOutputs>(model, d, vdot, gravity, sh, upper.aw, upper.au);
+  scatter3(d.scratch_force, sh, lower.fw, 0);
+  scatter3(d.scratch_force, sh, lower.fu, 3);
+  // Backward: the hinges' tau = S^T f (subspace_dot<1>: f1 + (s3 f3 + s5 f5)), their forces into
+  // the ball lanes.
+  if constexpr (kTau) {
+    const Pack4 s3 = gather(d.motion_subspace, sh, 3), s5 = gather(d.motion_subspace, sh, 5);
+    const Pack4 t = lower.fw.c[1] + (s3 * lower.fu.c[0] + s5 * lower.fu.c[2]);
+    for (int l = 0; l < 4; ++l) tau[kSegmentLayout[sh[l]].v_index] = t[l];
+  }
+  V3 top, fp;
+  force_to_parent(lower, top, fp);
+  upper.fw = upper.fw + top;
+  upper.fu = upper.fu + fp;
+  scatter3(d.scratch_force, sb, upper.fw, 0);
+  scatter3(d.scratch_force, sb, upper.fu, 3);
+  // The balls' tau (subspace_dot<3> on S = [1; [b]x]: columns (0, s4, s5), (s3, 0, s5), (s3, s4, 0)
+  // of the lower block), then their forces into the trunk, the last lane first.
+  if constexpr (kTau) {
+    const Pack4 s40 = gather(d.motion_subspace, sb, 4), s50 = gather(d.motion_subspace, sb, 5);
+    const Pack4 s31 = gather(d.motion_subspace, sb, 9), s51 = gather(d.motion_subspace, sb, 11);
+    const Pack4 s32 = gather(d.motion_subspace, sb, 15), s42 = gather(d.motion_subspace, sb, 16);
+    const V3& fw = upper.fw;
+    const V3& fu = upper.fu;
+    const Pack4 t0 = (fw.c[0] + s40 * fu.c[1]) + s50 * fu.c[2];
+    const Pack4 t1 = fw.c[1] + (s31 * fu.c[0] + s51 * fu.c[2]);
+    const Pack4 t2 = (fw.c[2] + s42 * fu.c[1]) + s32 * fu.c[0];
+    for (int l = 0; l < 4; ++l) {
+      const int v = kSegmentLayout[sb[l]].v_index;
+      tau[v] = t0[l];
+      tau[v + 1] = t1[l];
+      tau[v + 2] = t2[l];
+    }
+  }
+  if constexpr (kOutputs) {
+    limb_outputs(model, d, sh, lower);
+    limb_outputs(model, d, sb, upper);
+  }
+  force_to_parent(upper, top, fp);
+  for (int l = 3; l >= 0; --l) {
+    Vec6& f = d.scratch_force[par[l]];
+    for (int k = 0; k < 3; ++k) {
+      f[k] += top.c[k][l];
+      f[3 + k] += fp.c[k][l];
+    }
+  }
+}
+
+inline void backward_segment(OccupantData& d, int i) {
+  const SegmentLayout& L = kSegmentLayout[i];
+  if (L.parent >= 0)
+    d.scratch_force[L.parent] += spatial::force_to_parent(d.joint_rotation[i], d.joint_offset[i], d.scratch_force[i]);
+}
+
+// kTau: also the generalised forces tau_i = S_i^T f_i (the reactions need only the forces);
+// kOutputs: compute_accelerations_and_reactions' outputs of the limbs.
+template <bool kZeroVdot, bool kTau = true, bool kOutputs = false>
+void newton_euler(const OccupantModel& model, OccupantData& d, const VecV& vdot, const Vec3& gravity,
+                  [[maybe_unused]] VecV& tau) {
+  // Forward pass: the trunk, then the limbs, and their backward pass (leaves first: the
+  // descending loop's order for every parent's sum); then the trunk's.
+  for (int i = 0; i < lanes4::kTrunkSegments; ++i) forward_segment<kZeroVdot>(model, d, vdot, gravity, i);
+  limbs_newton_euler<kZeroVdot, kTau, kOutputs>(model, d, vdot, gravity, tau);
+  for (int i = lanes4::kTrunkSegments - 1; i >= 0; --i) {
+    if constexpr (kTau) project_onto_subspace(kSegmentLayout[i], d.motion_subspace[i], d.scratch_force[i], tau);
+    backward_segment(d, i);
   }
 }
 
@@ -79,9 +239,10 @@ void compute_bias_forces(const OccupantModel& model, OccupantData& d, const Vec3
 
 void compute_accelerations_and_reactions(const OccupantModel& model, OccupantData& d,
                                          const Vec3& gravity) {
-  VecV tau;
-  compute_inverse_dynamics(model, d, d.vdot, gravity, tau);
-  for (int i = 0; i < kNumSegments; ++i) {
+  VecV unused;  // the generalised forces are not needed here
+  // The limbs' outputs come out of the RNEA's packed pass (limb_outputs), the trunk's here.
+  newton_euler<false, false, true>(model, d, d.vdot, gravity, unused);
+  for (int i = 0; i < lanes4::kTrunkSegments; ++i) {
     const Vec6& a = d.scratch_acc[i];
     const Vec6& v = d.body_velocity[i];
     d.body_acceleration[i] = a;
@@ -92,7 +253,7 @@ void compute_accelerations_and_reactions(const OccupantModel& model, OccupantDat
   }
   // Force across joint j (parent on child, at the child CoM) moved to the joint centre b:
   // n_joint = n_com - b x f.
-  for (int j = 0; j < kNumJoints; ++j) {
+  for (int j = 0; j + 1 < lanes4::kTrunkSegments; ++j) {
     const int c = j + 1;
     const Vec6& f = d.scratch_force[c];
     const Vec3& b = model.joints[j].in_child;

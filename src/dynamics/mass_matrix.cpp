@@ -5,17 +5,7 @@
 
 #include "dynamics/spatial.hpp"
 #include "dynamics/subspace_dot.hpp"
-
-// The packs here are GCC vectors of four doubles; in a build without -mavx GCC and clang warn that
-// passing them by value would change the ABI (-Wpsabi). Every such function is file-local and
-// inlined, so no ABI is involved. GCC emits the note when it generates code, at the end of the
-// translation unit, so the setting is not popped: it stays off for the rest of this unity file,
-// whose other sources pass no vector types.
-#if defined(__clang__)
-#pragma clang diagnostic ignored "-Wpsabi"
-#elif defined(__GNUC__)
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
+#include "math/pack4.hpp"
 
 namespace seatsim {
 
@@ -26,7 +16,27 @@ namespace {
 template <int N, typename Derived>
 Eigen::Matrix<double, 3, N> cross_columns(const Vec3& a, const Eigen::MatrixBase<Derived>& b) {
   Eigen::Matrix<double, 3, N> out;
-  for (int c = 0; c < N; ++c) out.col(c) = a.cross(b.col(c));
+  // Eigen's cross product written out (a1 b2 - a2 b1, a2 b0 - a0 b2, a0 b1 - a1 b0): the same
+  // results without its out-of-line temporaries.
+  for (int c = 0; c < N; ++c) {
+    out(0, c) = a[1] * b(2, c) - a[2] * b(1, c);
+    out(1, c) = a[2] * b(0, c) - a[0] * b(2, c);
+    out(2, c) = a[0] * b(1, c) - a[1] * b(0, c);
+  }
+  return out;
+}
+
+// e x for a 3 x N block x, column by column in the order of Eigen's lazy 3 x 3 times 3 x N
+// product (rows 0 and 1 (p0 + p1) + p2, row 2 p0 + (p1 + p2)), without its temporaries.
+template <int N, typename Derived>
+Eigen::Matrix<double, 3, N> rotate_columns(const Mat3& e, const Eigen::MatrixBase<Derived>& x) {
+  Eigen::Matrix<double, 3, N> out;
+  for (int c = 0; c < N; ++c) {
+    const double x0 = x(0, c), x1 = x(1, c), x2 = x(2, c);
+    out(0, c) = (e(0, 0) * x0 + e(0, 1) * x1) + e(0, 2) * x2;
+    out(1, c) = (e(1, 0) * x0 + e(1, 1) * x1) + e(1, 2) * x2;
+    out(2, c) = e(2, 0) * x0 + (e(2, 1) * x1 + e(2, 2) * x2);
+  }
   return out;
 }
 
@@ -40,8 +50,8 @@ inline void crba_walk(OccupantData& d, MatV& h, int vi, Eigen::Matrix<double, 6,
     // H_ij = S_j^T (jX_i^T F).
     const Mat3& e = d.joint_rotation[J];
     const Vec3& r = d.joint_offset[J];
-    const Eigen::Matrix<double, 3, NL> fp = e * f.template bottomRows<3>();
-    f.template topRows<3>() = e * f.template topRows<3>() + cross_columns<NL>(r, fp);
+    const Eigen::Matrix<double, 3, NL> fp = rotate_columns<NL>(e, f.template bottomRows<3>());
+    f.template topRows<3>() = rotate_columns<NL>(e, f.template topRows<3>()) + cross_columns<NL>(r, fp);
     f.template bottomRows<3>() = fp;
     constexpr SegmentLayout P = kSegmentLayout[p];
     const Mat6& sp = d.motion_subspace[p];
@@ -62,8 +72,10 @@ inline void crba_walk(OccupantData& d, MatV& h, int vi, Eigen::Matrix<double, 6,
 // (p0 + p1) + p2, and row 2 as a scalar reduction, p0 + (p1 + p2); the cross product is
 // Eigen's (a1 b2 - a2 b1, a2 b0 - a0 b2, a0 b1 - a1 b0); subspace_dot's sums as in
 // subspace_dot.hpp. tests/dynamics/crba_packed_test.cpp holds the unpacked walk to compare with.
-using Pack4 = double __attribute__((vector_size(32)));
-inline Pack4 broadcast(double a) { return Pack4{a, a, a, a}; }
+using pack4::broadcast;
+using pack4::column_pack;
+using pack4::Pack4;
+using pack4::vec3_pack;
 
 // Lane 3: the F column of the segment's hinge child (the neck on the chest, a forearm on its upper
 // arm, a lower leg on its thigh), which from the parent's frame on walks the same path to the root
@@ -171,11 +183,14 @@ inline void crba_segment3(OccupantData& d, MatV& h, double m, const Vec3& c1, co
   f.row[0] = row_of(ibar, 0) + (cy * b2 - cz * b1);
   f.row[1] = row_of(ibar, 1) + (cz * b0 - cx * b2);
   f.row[2] = row_of(ibar, 2) + (cx * b1 - cy * b0);
-  // Rows of [c1]x: (0, -cz, cy), (cz, 0, -cx), (-cy, cx, 0).
+  // Rows of [c1]x: (0, -cz, cy), (cz, 0, -cx), (-cy, cx, 0). Where [c1]x has its zero the lane
+  // keeps m S_bot unchanged (x - (+0) = x exactly), blended in rather than subtracted: a pack
+  // literal with a 0.0 lane makes GCC emit a register vmovq that valgrind 3.19 cannot decode.
   const Pack4 mm = broadcast(m);
-  f.row[3] = mm * b0 - Pack4{0.0, -c1.z(), c1.y(), c1.y()};
-  f.row[4] = mm * b1 - Pack4{c1.z(), 0.0, -c1.x(), -c1.x()};
-  f.row[5] = mm * b2 - Pack4{-c1.y(), c1.x(), 0.0, 0.0};
+  const Pack4 t0 = mm * b0, t1 = mm * b1, t2 = mm * b2;
+  f.row[3] = __builtin_shufflevector(t0 - Pack4{-c1.z(), -c1.z(), c1.y(), c1.y()}, t0, 4, 1, 2, 3);
+  f.row[4] = __builtin_shufflevector(t1 - Pack4{c1.z(), c1.z(), -c1.x(), -c1.x()}, t1, 0, 5, 2, 3);
+  f.row[5] = __builtin_shufflevector(t2 - Pack4{-c1.y(), c1.x(), c1.x(), c1.x()}, t2, 0, 1, 6, 7);
   for (int r = 0; r < 3; ++r) {
     const Pack4 x = subspace_dot_rows<3>(s, r, f);
     for (int c = 0; c < 3; ++c)
@@ -233,10 +248,7 @@ inline Pack4 product_column(const Pack4& a0, const Pack4& a1, const Pack4& a2, d
   const Pack4 row2 = x0 + (x1 + x2);
   return __builtin_shufflevector(rows01, row2, 0, 1, 6, 3);
 }
-// Lane 3 is never read; it repeats lane 2 (a zero there makes GCC emit a register-to-register
-// VEX vmovq that valgrind 3.19, which measures this code, cannot decode).
-inline Pack4 column_pack(const Mat3& a, int c) { return Pack4{a(0, c), a(1, c), a(2, c), a(2, c)}; }
-inline Pack4 vector_pack(const Vec3& a) { return Pack4{a.x(), a.y(), a.z(), a.z()}; }
+// (column_pack and vec3_pack: lane 3 repeats lane 2, math/pack4.hpp.)
 constexpr Pack4 kUnitColumn[3] = {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}};
 
 // out += E Ibar E^T + shift 1 - m r r^T - r hp^T - hp r^T, column by column in packs, each entry
@@ -251,7 +263,7 @@ inline void add_shifted_inertia(const Mat3& e, const Mat3& ibar, const Vec3& r, 
   const Pack4 e0 = column_pack(e, 0), e1 = column_pack(e, 1), e2 = column_pack(e, 2);
   Pack4 t[3];  // e * ibar
   for (int c = 0; c < 3; ++c) t[c] = product_column(e0, e1, e2, ibar(0, c), ibar(1, c), ibar(2, c));
-  const Pack4 rv = vector_pack(r), hv = vector_pack(hp), mr = broadcast(m) * rv;
+  const Pack4 rv = vec3_pack(r), hv = vec3_pack(hp), mr = broadcast(m) * rv;
   for (int c = 0; c < 3; ++c) {
     const Pack4 rirt = product_column(t[0], t[1], t[2], e(c, 0), e(c, 1), e(c, 2));
     const Pack4 shifted =
@@ -280,11 +292,20 @@ inline void crba_step(OccupantData& d, MatV& h, PendingColumns& pending) {
     constexpr int p = L.parent;
     const Mat3& e = d.joint_rotation[I];
     const Vec3& r = d.joint_offset[I];
-    const Vec3 hp = e * c1;
-    const double shift = m * r.squaredNorm() + 2.0 * r.dot(hp);
+    // hp = e c1, shift = m |r|^2 + 2 r.hp and the moment's m r + hp written out in Eigen's orders
+    // (a plain 3 x 3 matrix times a vector: rows 0 and 1 (p0 + p1) + p2, row 2 p0 + (p1 + p2);
+    // squaredNorm and dot (p0 + p1) + p2): the same results as those expressions, without their
+    // out-of-line calls.
+    const Vec3 hp((e(0, 0) * c1[0] + e(0, 1) * c1[1]) + e(0, 2) * c1[2],
+                  (e(1, 0) * c1[0] + e(1, 1) * c1[1]) + e(1, 2) * c1[2],
+                  e(2, 0) * c1[0] + (e(2, 1) * c1[1] + e(2, 2) * c1[2]));
+    const double rr = (r[0] * r[0] + r[1] * r[1]) + r[2] * r[2];
+    const double rh = (r[0] * hp[0] + r[1] * hp[1]) + r[2] * hp[2];
+    const double shift = m * rr + 2.0 * rh;
     add_shifted_inertia(e, ibar, r, hp, m, shift, d.scratch_inertia[p]);
     d.scratch_mass[p] += m;
-    d.scratch_moment[p] += m * r + hp;
+    Vec3& moment = d.scratch_moment[p];
+    for (int k = 0; k < 3; ++k) moment[k] += m * r[k] + hp[k];
   }
 }
 
