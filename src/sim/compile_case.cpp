@@ -117,7 +117,7 @@ Model compile_model(const Case& c) {
                              "integrated with Runge-Kutta-Chebyshev at loose tolerances (Dormand-Prince at the crash's "
                              "if it fails or exceeds Dormand-Prince's cost); the example cases' summary peaks move "
                              "< 1 % against the Dormand-Prince settle (docs/integrators.md)"});
-  m.trajectory = integrate_aircraft_motion(m.crash, m.sim.duration);
+  m.trajectory = std::make_shared<const AircraftTrajectory>(integrate_aircraft_motion(m.crash, m.sim.duration));
   return m;
 }
 

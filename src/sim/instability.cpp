@@ -36,9 +36,9 @@ InstabilityBounds instability_bounds(const Model& m) {
   double dv = 0.0, w = m.crash.initial_angular_velocity.norm();
   const Mat3 r0 = m.crash.initial_attitude;
   const Vec3 v0 = r0 * m.crash.initial_velocity;
-  for (std::size_t i = 0; i < m.trajectory.t.size(); ++i) {
-    dv = std::max(dv, (m.trajectory.velocity[i] - v0).norm());
-    w = std::max(w, m.trajectory.body_rate[i].norm());
+  for (std::size_t i = 0; i < m.trajectory->t.size(); ++i) {
+    dv = std::max(dv, (m.trajectory->velocity[i] - v0).norm());
+    w = std::max(w, m.trajectory->body_rate[i].norm());
   }
   b.speed_scale = dv + m.crash.gravity * m.sim.duration + 2.0 * w + 1.0;
   // Joints pass momentum from the torso to the limbs (a whip), so a light part may outrun the

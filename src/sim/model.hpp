@@ -1,5 +1,6 @@
 #pragma once
 // The whole run's Model: what does not change during a run, compiled once from the case.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,7 +49,10 @@ struct Model {
   std::string name, description;
   SimulationSettings sim;
   CrashModel crash;
-  AircraftTrajectory trajectory;  // tabulated aircraft motion over [0, duration]
+  // Tabulated aircraft motion over [0, duration] (2.1 MB for 0.2 s at 10 us), set by compile_model
+  // and immutable after it: shared, so the copy run_simulation completes (belt fit) does not copy
+  // it (on cami-sled that copy was ~510 of the run's 2000 page faults).
+  std::shared_ptr<const AircraftTrajectory> trajectory;
   // ---- occupant, seat and contacts ---------------------------------------------------------
   std::string occupant_type;      // "hybrid2_50th" | "human_50th"
   OccupantModel occupant;

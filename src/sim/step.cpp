@@ -19,7 +19,7 @@ namespace {
 // their t = 0 attitude.
 void compute_aircraft_motion(const Model& m, SimData& d, double t) {
   if (d.crash_active) {
-    evaluate_aircraft(m.crash, m.trajectory, t, d.aircraft);
+    evaluate_aircraft(m.crash, *m.trajectory, t, d.aircraft);
   } else {
     d.aircraft = AircraftState{};
     d.aircraft.rotation = m.crash.initial_attitude;
