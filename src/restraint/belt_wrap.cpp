@@ -1,6 +1,8 @@
 #include "restraint/belt_wrap.hpp"
 #include "restraint/belt_wrap_lanes.hpp"
 
+#include "math/pack4.hpp"  // the packs; also turns off -Wpsabi for them (pack4.hpp says why)
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,16 +13,6 @@
 #include <immintrin.h>
 #elif defined(__SSE2__)
 #include <emmintrin.h>
-#endif
-
-// The four-lane packs are GCC vectors of four doubles; in a build without -mavx GCC and clang warn
-// that passing them by value would change the ABI (-Wpsabi). Every such function is file-local and
-// inlined, so no ABI is involved (as in dynamics/forward_dynamics.cpp). Not popped: GCC emits the
-// note at the end of the translation unit.
-#if defined(__clang__)
-#pragma clang diagnostic ignored "-Wpsabi"
-#elif defined(__GNUC__)
-#pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
 namespace seatsim {
@@ -240,9 +232,9 @@ void arc_lengths(const Path& path, const BeltArcParameter& ap, double* arc_p, do
 // Two lanes of doubles (one SSE2 register), four (one AVX register; two SSE2 ones in a build
 // without AVX) and their comparison masks (GCC/Clang vector extensions: the same operations as
 // scalar code, lane by lane, so the same results).
-typedef double BeltLanes2 __attribute__((vector_size(16)));
+using BeltLanes2 = pack4::Pack2;
 typedef long long BeltMask2 __attribute__((vector_size(16)));
-typedef double BeltLanes4 __attribute__((vector_size(32)));
+using BeltLanes4 = pack4::Pack4;
 typedef long long BeltMask4 __attribute__((vector_size(32)));
 
 // Bit k set when lane k of a comparison mask is true (one movemask instruction, where testing the
