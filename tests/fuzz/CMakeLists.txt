@@ -7,8 +7,10 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SEATSIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
+# record and seat_outputs give validate_model the channel names; seat_coupling.cpp (the seat's
+# coupling in a run, 30 s of this target's 71 s unity compile under ASan) is not reached by a load.
 set(loader_srcs compile_case compile_occupant compile_restraint compile_seat compile_standard_test validate_model
-                record seat_outputs seat_coupling)
+                record seat_outputs)
 list(TRANSFORM loader_srcs PREPEND ${PROJECT_SOURCE_DIR}/src/sim/)
 list(TRANSFORM loader_srcs APPEND .cpp)
 file(GLOB io_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp ${PROJECT_SOURCE_DIR}/src/units/*.cpp)
