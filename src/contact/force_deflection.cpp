@@ -6,16 +6,6 @@
 
 namespace seatsim {
 
-// Fig. 4 loading curve: (0,0)-1-2-3 piecewise linear; the 2-3 slope continues beyond point 3.
-double loading_force(const ForceDeflectionCurve& c, double d) {
-  const auto& x = c.deflection;
-  const auto& f = c.force;
-  if (d <= 0.0) return 0.0;
-  if (d <= x[0]) return f[0] * d / x[0];
-  if (d <= x[1]) return f[0] + (f[1] - f[0]) * (d - x[0]) / (x[1] - x[0]);
-  return f[1] + (f[2] - f[1]) * (d - x[1]) / (x[2] - x[1]);
-}
-
 namespace {
 
 // Fourth-order unloading curve of Fig. 4 through (du, Fu) and the origin: F = Fu (d/du)^4
@@ -49,15 +39,13 @@ bool is_plastic(const ForceDeflectionCurve& c, double d) { return d > c.deflecti
 
 }  // namespace
 
-double static_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d) {
-  if (d <= 0.0) return 0.0;
+double hysteresis_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d) {
   const bool decreasing = d < s.deflection;
   // The committed state's constants come from commit_deflection (curve_force, turn_force).
   switch (s.branch) {
     case FdBranch::loading:
-      // On the loading curve the committed point is where it was last left: curve_force = L(deflection).
-      if (decreasing && is_plastic(c, s.deflection)) return unloading_force(c, s.deflection, s.curve_force, d);
-      return loading_force(c, d);
+      // Off the loading curve only when unloading from beyond point 2 (static_force).
+      return unloading_force(c, s.deflection, s.curve_force, d);
     case FdBranch::unloading:
       if (decreasing || d == s.deflection) return unloading_force(c, s.unload_deflection, s.unload_force, d);
       // A reload would start here, at the committed point on the unloading curve.
@@ -67,12 +55,6 @@ double static_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s
       return reloading_force(c, s.reload_deflection, s.reload_force, s.curve_deflection, s.curve_force, d);
   }
   return 0.0;
-}
-
-// Eq. (3): F = Fs (1 + C ddelta/dt); a cushion cannot pull, so a fast unloading gives zero.
-double contact_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d, double rate) {
-  const double fs = static_force(c, s, d);
-  return std::max(0.0, fs * (1.0 + c.rate_coefficient * rate));
 }
 
 void commit_deflection(const ForceDeflectionCurve& c, ForceDeflectionState& s, double d) {

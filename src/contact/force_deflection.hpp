@@ -2,6 +2,7 @@
 // Hysteretic force-deflection element of the paper's Fig. 4 and the rate factor of Eq. (3)
 // (Laananen, SOM-LA, "External Forces"). Used for seat cushions, floor, cabin padding, the
 // inflatable restraint and (by the restraint module) belt webbing. SI units: m, N, s.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string_view>
@@ -43,13 +44,35 @@ struct ForceDeflectionState {        // lives in the simulation state, never in 
 void check_force_deflection_curve(const ForceDeflectionCurve&, std::string_view what);
 
 // Force on the loading curve (0,0)-1-2-3, last slope continued beyond 3; 0 for d <= 0. N.
-double loading_force(const ForceDeflectionCurve&, double deflection);
+inline double loading_force(const ForceDeflectionCurve& c, double d) {
+  const auto& x = c.deflection;
+  const auto& f = c.force;
+  if (d <= 0.0) return 0.0;
+  if (d <= x[0]) return f[0] * d / x[0];
+  if (d <= x[1]) return f[0] + (f[1] - f[0]) * (d - x[0]) / (x[1] - x[0]);
+  return f[1] + (f[2] - f[1]) * (d - x[1]) / (x[2] - x[1]);
+}
+
+// static_force off the loading curve (unloading, reloading, or unloading from beyond point 2),
+// d > 0. Out of line: inlined into the belts' section solve it cost the wrap's registers there.
+double hysteresis_force(const ForceDeflectionCurve&, const ForceDeflectionState&, double deflection);
 
 // Static force Fs at deflection d given the committed state (pure: does not change the state).
-double static_force(const ForceDeflectionCurve&, const ForceDeflectionState&, double deflection);
+// Inline: the loading curve is the common case (the belts' capstan search evaluates ~35 tensions
+// per restraint evaluation on cami-sled; a call per tension cost ~60 instructions, against ~15).
+inline double static_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d) {
+  if (d <= 0.0) return 0.0;
+  // On the loading curve the committed point is where it was last left; unloading from beyond
+  // point 2 (plastic) starts the fourth-order curve.
+  if (s.branch == FdBranch::loading && !(d < s.deflection && s.deflection > c.deflection[1])) return loading_force(c, d);
+  return hysteresis_force(c, s, d);
+}
 
-// Eq. (3): Fs (1 + C rate), never negative (a cushion only pushes).
-double contact_force(const ForceDeflectionCurve&, const ForceDeflectionState&, double deflection, double rate);
+// Eq. (3): Fs (1 + C rate), never negative (a cushion only pushes, a webbing only pulls).
+inline double contact_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d, double rate) {
+  const double fs = static_force(c, s, d);
+  return std::max(0.0, fs * (1.0 + c.rate_coefficient * rate));
+}
 
 // Advance the state to a new accepted deflection (called once per accepted integration step).
 void commit_deflection(const ForceDeflectionCurve&, ForceDeflectionState&, double deflection);
