@@ -455,8 +455,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   if (n_done > 8) {
     // The record as far as the run got (a copy only when it stopped early: ~0.9 MB otherwise).
     ChannelSet trimmed;
-    bool whole = true;
-    for (const auto& v : injury_record.values) whole = whole && (v.empty() || v.size() == n_done);
+    const bool whole = n_done == n_injury;  // every recorded channel holds n_injury samples
     if (!whole) {
       trimmed = injury_record;
       for (auto& v : trimmed.values)

@@ -42,7 +42,8 @@ RunOutput run_simulation(const Model& model, const RunOptions& options = {});
 
 // The integrator settings of a run of m: the case's method, steps and tolerances, with the
 // absorber's and the belts' slide states counted (and their absolute tolerance) only where they
-// are states of this problem. run_simulation uses them for the crash.
+// are states of this problem, and the velocity states' absolute tolerance atol / 10 ms (run.cpp
+// says why). run_simulation uses them for the crash.
 IntegratorSettings integrator_settings(const Model& m);
 
 // The seated initial position alone, as `seatsim show` prints it: the same procedure as a run
