@@ -124,8 +124,9 @@ TEST(Webbing, StrainTableScalesWithFreeLength) {
   EXPECT_NEAR(elongation_at_force(c, 6500.0), 0.075, 1e-12);
 }
 
-// webbing_tension writes static_force's branches out for speed (webbing.cpp); the independent
-// answer is the contact module's own element, contact_force, which it must match bit for bit
+// webbing_tension is the contact element's force for a taut webbing (the inline static_force of
+// contact/force_deflection.hpp, with its off-curve branches out of line); it must match
+// contact_force bit for bit
 // (the same operations in the same order) on every branch of Fig. 4: random curves (with and
 // without a rate term), random deflection histories committed by commit_deflection (loading,
 // unloading beyond point 2, partial reloads, returns to zero), and at each committed state
