@@ -11,6 +11,7 @@
 // accept_step reuses it instead of evaluating again). The driver then does not project a second
 // time (kProjectsEndState): renormalising twice is not bit-idempotent.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "integrate/counted_derivative.hpp"
@@ -50,14 +51,21 @@ class DormandPrinceStepper {
  public:
   using State = StateOf<System>;
   using T = DormandPrinceTableau;
+  using Outputs = OutputsOf<System>;
   static constexpr bool kProjectsEndState = true;  // integrate.hpp: no project() after the step
+  static constexpr bool kStageOutputs = HasStageOutputs<System>;
 
   DormandPrinceStepper(const IntegratorSettings& s, Eigen::Index n)
       : fixed_(s.fixed_step), norm_(s, n), k2_(State::Zero(n)), k3_(State::Zero(n)),
         k4_(State::Zero(n)), k5_(State::Zero(n)), k6_(State::Zero(n)), stage_(State::Zero(n)),
         y_new_(State::Zero(n)), f_new_(State::Zero(n)), error_(State::Zero(n)),
         r0_(State::Zero(n)), r1_(State::Zero(n)), r2_(State::Zero(n)), r3_(State::Zero(n)),
-        r4_(State::Zero(n)) {}
+        r4_(State::Zero(n)) {
+    if constexpr (kStageOutputs) {
+      for (Outputs& g : g_) g.setZero();
+      o1_ = o2_ = o3_ = o4_ = Outputs::Zero();
+    }
+  }
 
   // Six derivative calls; k1 = f is the previous step's k7 (FSAL). f_new() = k7 always, at the
   // projected y_new().
@@ -65,18 +73,24 @@ class DormandPrinceStepper {
                     double h) {
     stage_ = y + (h * T::a[1][0]) * k1;
     rhs(t + T::c[1] * h, stage_, k2_);
+    stage_outputs(rhs, 1);
     stage_ = y + h * (T::a[2][0] * k1 + T::a[2][1] * k2_);
     rhs(t + T::c[2] * h, stage_, k3_);
+    stage_outputs(rhs, 2);
     stage_ = y + h * (T::a[3][0] * k1 + T::a[3][1] * k2_ + T::a[3][2] * k3_);
     rhs(t + T::c[3] * h, stage_, k4_);
+    stage_outputs(rhs, 3);
     stage_ = y + h * (T::a[4][0] * k1 + T::a[4][1] * k2_ + T::a[4][2] * k3_ + T::a[4][3] * k4_);
     rhs(t + T::c[4] * h, stage_, k5_);
+    stage_outputs(rhs, 4);
     stage_ = y + h * (T::a[5][0] * k1 + T::a[5][1] * k2_ + T::a[5][2] * k3_ + T::a[5][3] * k4_ +
                       T::a[5][4] * k5_);
     rhs(t + h, stage_, k6_);
+    stage_outputs(rhs, 5);
     y_new_ = y + h * (T::b[0] * k1 + T::b[2] * k3_ + T::b[3] * k4_ + T::b[4] * k5_ + T::b[5] * k6_);
     rhs.system.project(y_new_);  // the accepted state (a rejected trial's projection is discarded)
     rhs(t + h, y_new_, f_new_);
+    stage_outputs(rhs, 6);
     // e = b - bhat (b[1] = bhat[1] = 0; b[6] = 0).
     error_ = h * ((T::b[0] - T::bhat[0]) * k1 + (T::b[2] - T::bhat[2]) * k3_ +
                   (T::b[3] - T::bhat[3]) * k4_ + (T::b[4] - T::bhat[4]) * k5_ +
@@ -101,12 +115,43 @@ class DormandPrinceStepper {
     r3_ = r1_ - h * f_new_ - r2_;
     r4_ = h * (T::d[0] * k1 + T::d[2] * k3_ + T::d[3] * k4_ + T::d[4] * k5_ + T::d[5] * k6_ +
                T::d[6] * f_new_);
+    if constexpr (kStageOutputs) {
+      // The same extension for z' = g (z0 = 0, k_i = g_i), divided by h: o1 = dz / h,
+      // o2 = bspl / h, o3 = (dz - h g7 - bspl) / h, o4 = sum d_i g_i.
+      o1_ = T::b[0] * g_[0] + T::b[2] * g_[2] + T::b[3] * g_[3] + T::b[4] * g_[4] + T::b[5] * g_[5];
+      o2_ = g_[0] - o1_;
+      o3_ = o1_ - g_[6] - o2_;
+      o4_ = T::d[0] * g_[0] + T::d[2] * g_[2] + T::d[3] * g_[3] + T::d[4] * g_[4] + T::d[5] * g_[5] +
+            T::d[6] * g_[6];
+    }
   }
 
   void interpolate(double t, State& out) const {
     const double s = (t - t0_) / h_;
     const double r = 1.0 - s;
     out = r0_ + s * (r1_ + r * (r2_ + s * (r3_ + r * r4_)));
+  }
+
+  // The stage outputs g(t0 + theta h) as d/dt of the extension above applied to z' = g:
+  //   g = o1 + (1 - 2 theta) o2 + theta (2 - 3 theta) o3 + 2 theta r (1 - 2 theta) o4,
+  // equal to g_1 at theta = 0 and to g_7 (the end state's own) at theta = 1. The extension is
+  // O(h^5) locally, so its derivative is O(h^4) (dense_output_test.cpp checks the order).
+  void interpolate_outputs(double t, Outputs& out) const
+    requires kStageOutputs
+  {
+    const double s = (t - t0_) / h_;
+    const double r = 1.0 - s;
+    out = o1_ + (1.0 - 2.0 * s) * o2_ + (s * (2.0 - 3.0 * s)) * o3_ + (2.0 * s * r * (1.0 - 2.0 * s)) * o4_;
+  }
+  const Outputs& end_outputs() const { return g_[6]; }
+  // The next step's first stage outputs: those of the system's current evaluation (the start,
+  // or a re-evaluation after accept()), or the last stage's when f at the accepted point is the
+  // FSAL stage itself.
+  void capture_start_outputs(System& system) {
+    if constexpr (kStageOutputs) system.outputs(g_[0]);
+  }
+  void carry_outputs() {
+    if constexpr (kStageOutputs) g_[0] = g_[6];
   }
 
   // One-step method: no history to start or to update.
@@ -134,6 +179,12 @@ class DormandPrinceStepper {
   double t0_ = 0.0, h_ = 1.0;
   State r0_, r1_, r2_, r3_, r4_;
   double error_old_ = 1.0e-4;  // Hairer's facold initial value
+  std::array<Outputs, 7> g_{};  // stage outputs: g_[0] at the step's start, g_[i] after stage i + 1
+  Outputs o1_{}, o2_{}, o3_{}, o4_{};
+
+  void stage_outputs(CountedDerivative<System>& rhs, int i) {
+    if constexpr (kStageOutputs) rhs.system.outputs(g_[static_cast<std::size_t>(i)]);
+  }
 };
 
 }  // namespace seatsim

@@ -33,13 +33,14 @@
 
 namespace seatsim {
 
-// Observer contract: bool on_step(const StepView<State>&); false stops the run (status stopped).
-template <class O, class State>
-concept StepObserver = requires(O& o, const StepView<State>& v) {
+// Observer contract: bool on_step(const StepView<State, Outputs>&) (Outputs: the system's stage
+// outputs, ode_system.hpp, else NoOutputs); false stops the run (status stopped).
+template <class O, class State, class Outputs = NoOutputs>
+concept StepObserver = requires(O& o, const StepView<State, Outputs>& v) {
   { o.on_step(v) } -> std::convertible_to<bool>;
 };
 
-// Optional: void before_accept(const StepView<State>&), called after project() and before
+// Optional: void before_accept(const StepView<State, Outputs>&), called after project() and before
 // accept() with the same view (y() projected, dydt() the step's own end derivative). An observer
 // that evaluates the system inside the step (dense output samples) must do it here: accept()
 // commits history (hysteresis, belt positions) at t(), and an evaluation at an earlier time with
@@ -56,6 +57,17 @@ struct NullObserver {
 namespace detail {
 
 // True for a stepper whose y_new() is already projected (and f_new() evaluated there).
+// True for a stepper that interpolates the system's stage outputs (Dormand-Prince with a system
+// that has them: ode_system.hpp).
+template <class Stepper, class System>
+constexpr bool interpolates_outputs() {
+  if constexpr (requires { Stepper::kStageOutputs; }) {
+    return Stepper::kStageOutputs && HasStageOutputs<System>;
+  } else {
+    return false;
+  }
+}
+
 template <class Stepper>
 constexpr bool projects_end_state() {
   if constexpr (requires { Stepper::kProjectsEndState; }) {
@@ -111,6 +123,9 @@ IntegrationResult run(System& system, const IntegratorSettings& s, double t0,
                       const StateOf<System>& y0, double t_end, Observer& observer,
                       StateOf<System>& y) {
   using State = StateOf<System>;
+  using Outputs = OutputsOf<System>;
+  using View = StepView<State, Outputs>;
+  constexpr bool kOutputs = interpolates_outputs<Stepper, System>();
   const Eigen::Index n = state_size(system);
   Stepper stepper(s, n);
   CountedDerivative<System> rhs{system};
@@ -121,12 +136,21 @@ IntegrationResult run(System& system, const IntegratorSettings& s, double t0,
   double t = t0;
   y = y0;
   rhs(t, y, f);
+  if constexpr (kOutputs) stepper.capture_start_outputs(system);
   bool finite_start = y.allFinite() && f.allFinite();
   stepper.restart(t, f);
 
   const auto interpolate_fn = [](const void* context, double time, State& out) {
     static_cast<const Stepper*>(context)->interpolate(time, out);
   };
+  typename View::InterpolateOutputsFn outputs_fn = nullptr;
+  const Outputs* end_outputs = nullptr;
+  if constexpr (kOutputs) {
+    outputs_fn = [](const void* context, double time, Outputs& out) {
+      static_cast<const Stepper*>(context)->interpolate_outputs(time, out);
+    };
+    end_outputs = &stepper.end_outputs();
+  }
 
   double h = s.h_initial;
   bool last_rejected = false;
@@ -177,13 +201,18 @@ IntegrationResult run(System& system, const IntegratorSettings& s, double t0,
     y = stepper.y_new();
     f = stepper.f_new();
     if constexpr (!projects_end_state<Stepper>()) system.project(y);
-    if constexpr (ObservesBeforeAccept<Observer, StepView<State>>) {
-      const StepView<State> before(t_prev, t, y, f, &stepper, interpolate_fn);
+    if constexpr (ObservesBeforeAccept<Observer, View>) {
+      const View before(t_prev, t, y, f, &stepper, interpolate_fn, end_outputs, outputs_fn);
       observer.before_accept(before);
     }
     const AcceptEffect effect = call_accept(system, t, y);
     const bool discontinuous = effect == AcceptEffect::discontinuous;
-    if (effect != AcceptEffect::none) rhs(t, y, f);  // the next step starts from the committed f
+    if (effect != AcceptEffect::none) {
+      rhs(t, y, f);  // the next step starts from the committed f
+      if constexpr (kOutputs) stepper.capture_start_outputs(system);
+    } else if constexpr (kOutputs) {
+      stepper.carry_outputs();
+    }
     stepper.push(t, f, discontinuous);
 
     ++result.steps;
@@ -196,7 +225,7 @@ IntegrationResult run(System& system, const IntegratorSettings& s, double t0,
     h = std::clamp(h_next, s.h_min, s.h_max);
     last_rejected = false;
 
-    const StepView<State> view(t_prev, t, y, f, &stepper, interpolate_fn);
+    const View view(t_prev, t, y, f, &stepper, interpolate_fn, end_outputs, outputs_fn);
     if (!observer.on_step(view)) {
       if (t < t_end) result.status = IntegrationStatus::stopped;
       break;
@@ -217,7 +246,7 @@ IntegrationResult run(System& system, const IntegratorSettings& s, double t0,
 // Advances `system` from (t0, y0) to t_end (s); y_end receives the last accepted state.
 // check_settings() runs first (throws std::invalid_argument before any step).
 template <OdeSystem System, class Observer>
-  requires StepObserver<Observer, StateOf<System>>
+  requires StepObserver<Observer, StateOf<System>, OutputsOf<System>>
 IntegrationResult integrate(System& system, const IntegratorSettings& settings, double t0,
                             const StateOf<System>& y0, double t_end, Observer& observer,
                             StateOf<System>& y_end) {
@@ -237,7 +266,7 @@ IntegrationResult integrate(System& system, const IntegratorSettings& settings, 
 
 // As above when only the observer needs the states.
 template <OdeSystem System, class Observer>
-  requires StepObserver<Observer, StateOf<System>>
+  requires StepObserver<Observer, StateOf<System>, OutputsOf<System>>
 IntegrationResult integrate(System& system, const IntegratorSettings& settings, double t0,
                             const StateOf<System>& y0, double t_end, Observer& observer) {
   StateOf<System> y_end = y0;

@@ -44,6 +44,27 @@ concept OdeSystem =
       { s.size() } -> std::convertible_to<Eigen::Index>;
     });
 
+// Optional stage outputs: a system with `using Outputs = Eigen::Matrix<double, N, 1>` and
+// `void outputs(Outputs& g)` gives, right after each derivative(), quantities g(t, y) of that
+// evaluation (accelerations, joint and belt loads). Dormand-Prince keeps them per stage and gives
+// them inside an accepted step as the time derivative of its continuous extension applied to the
+// quadrature z' = g (dormand_prince.hpp): an observer samples g at any time of the step without
+// evaluating the system again. Other methods ignore them.
+struct NoOutputs {};
+template <class S>
+struct OutputsOfImpl {
+  using type = NoOutputs;
+};
+template <class S>
+  requires requires { typename S::Outputs; }
+struct OutputsOfImpl<S> {
+  using type = typename S::Outputs;
+};
+template <class S>
+using OutputsOf = typename OutputsOfImpl<S>::type;
+template <class S>
+concept HasStageOutputs = requires(S& s, typename S::Outputs& g) { s.outputs(g); };
+
 template <OdeSystem S>
 Eigen::Index state_size(const S& s) {
   if constexpr (S::kSize == Eigen::Dynamic) {

@@ -4,16 +4,21 @@
 // interval, 20 kHz injury record) without constraining the steps.
 #include <Eigen/Core>
 
+#include "integrate/ode_system.hpp"
+
 namespace seatsim {
 
-template <class State>
+template <class State, class Outputs = NoOutputs>
 class StepView {
  public:
   using InterpolateFn = void (*)(const void* context, double t, State& out);
+  using InterpolateOutputsFn = void (*)(const void* context, double t, Outputs& out);
 
   StepView(double t_prev, double t, const State& y, const State& dydt, const void* context,
-           InterpolateFn fn)
-      : t_prev_(t_prev), t_(t), y_(&y), dydt_(&dydt), context_(context), fn_(fn) {}
+           InterpolateFn fn, const Outputs* end_outputs = nullptr,
+           InterpolateOutputsFn outputs_fn = nullptr)
+      : t_prev_(t_prev), t_(t), y_(&y), dydt_(&dydt), context_(context), fn_(fn),
+        end_outputs_(end_outputs), outputs_fn_(outputs_fn) {}
 
   double t_prev() const { return t_prev_; }  // start of the accepted step, s
   double t() const { return t_; }            // end of the accepted step, s
@@ -33,6 +38,18 @@ class StepView {
     }
   }
 
+  // True when the method interpolates the system's stage outputs (ode_system.hpp): then
+  // interpolate_outputs gives them at t_prev() < time <= t() (at t(), the outputs of the end
+  // state's own evaluation, before accept()).
+  bool interpolates_outputs() const { return outputs_fn_ != nullptr; }
+  void interpolate_outputs(double time, Outputs& out) const {
+    if (time == t_) {
+      out = *end_outputs_;
+    } else {
+      outputs_fn_(context_, time, out);
+    }
+  }
+
  private:
   double t_prev_;
   double t_;
@@ -40,6 +57,8 @@ class StepView {
   const State* dydt_;
   const void* context_;
   InterpolateFn fn_;
+  const Outputs* end_outputs_;
+  InterpolateOutputsFn outputs_fn_;
 };
 
 }  // namespace seatsim

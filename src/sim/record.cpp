@@ -226,12 +226,14 @@ void prepare_injury_record(const Model& m, std::size_t n, ChannelSet& rec) {
   }
 }
 
-void store_injury_sample(const Model& m, const SimData& d, std::size_t i, ChannelSet& rec) {
+void injury_sample_values(const Model& m, const SimData& d, InjurySample& g) {
+  g.setZero();
   auto set3 = [&](Channel x, Channel y, Channel z, const Vec3& v) {
-    rec[x][i] = v.x();
-    rec[y][i] = v.y();
-    rec[z][i] = v.z();
+    g[static_cast<Eigen::Index>(x)] = v.x();
+    g[static_cast<Eigen::Index>(y)] = v.y();
+    g[static_cast<Eigen::Index>(z)] = v.z();
   };
+  auto set = [&](Channel c, double v) { g[static_cast<Eigen::Index>(c)] = v; };
   set3(Channel::kHeadAx, Channel::kHeadAy, Channel::kHeadAz, accelerometer_j211(m, d, index(Segment::kHead)));
   set3(Channel::kChestAx, Channel::kChestAy, Channel::kChestAz, accelerometer_j211(m, d, index(Segment::kChest)));
   set3(Channel::kPelvisAx, Channel::kPelvisAy, Channel::kPelvisAz, accelerometer_j211(m, d, index(Segment::kPelvis)));
@@ -240,18 +242,28 @@ void store_injury_sample(const Model& m, const SimData& d, std::size_t i, Channe
   set3(Channel::kNeckUpperMx, Channel::kNeckUpperMy, Channel::kNeckUpperMz, Vec3(nk.moment.x(), nk.moment.y(), -nk.moment.z()));
   const JointReaction& l = d.occupant.reaction[index(Joint::kLumbar)];
   set3(Channel::kLumbarFx, Channel::kLumbarFy, Channel::kLumbarFz, Vec3(l.force.x(), -l.force.y(), -lumbar_compression(d.occupant)));
-  rec[Channel::kFemurLeftFz][i] = -femur_axial_compression(d.occupant, true);
-  rec[Channel::kFemurRightFz][i] = -femur_axial_compression(d.occupant, false);
+  set(Channel::kFemurLeftFz, -femur_axial_compression(d.occupant, true));
+  set(Channel::kFemurRightFz, -femur_axial_compression(d.occupant, false));
   if (m.has_restraint) {
     const auto& s = d.restraint_forces.sections;
-    rec[Channel::kLapLeftTension][i] = s[kLapLeftSection].tension_anchor;
-    rec[Channel::kLapRightTension][i] = s[kLapRightSection].tension_anchor;
-    if (rec.has(Channel::kShoulderTension)) rec[Channel::kShoulderTension][i] = s[kShoulderSection].tension_anchor;
-    if (rec.has(Channel::kShoulderLeftTension)) {
-      rec[Channel::kShoulderLeftTension][i] = s[kShoulderSection].tension_anchor;
-      rec[Channel::kShoulderRightTension][i] = s[kShoulderRightSection].tension_anchor;
-    }
+    set(Channel::kLapLeftTension, s[kLapLeftSection].tension_anchor);
+    set(Channel::kLapRightTension, s[kLapRightSection].tension_anchor);
+    // One strap (diagonal) or two (double harness): prepare_injury_record sizes the ones present.
+    set(Channel::kShoulderTension, s[kShoulderSection].tension_anchor);
+    set(Channel::kShoulderLeftTension, s[kShoulderSection].tension_anchor);
+    set(Channel::kShoulderRightTension, s[kShoulderRightSection].tension_anchor);
   }
+}
+
+void store_injury_values(const InjurySample& g, std::size_t i, ChannelSet& rec) {
+  for (std::size_t c = 0; c < kChannelCount; ++c)
+    if (!rec.values[c].empty()) rec.values[c][i] = g[static_cast<Eigen::Index>(c)];
+}
+
+void store_injury_sample(const Model& m, const SimData& d, std::size_t i, ChannelSet& rec) {
+  InjurySample g;
+  injury_sample_values(m, d, g);
+  store_injury_values(g, i, rec);
 }
 
 }  // namespace seatsim

@@ -21,6 +21,13 @@ void append_channel_row(const Model& m, const SimData& d, double t, ChannelTable
 void prepare_injury_record(const Model& m, std::size_t n, ChannelSet& record);
 // Writes sample i of the injury record (same preconditions as append_channel_row).
 void store_injury_sample(const Model& m, const SimData& d, std::size_t i, ChannelSet& record);
+// One sample of every injury channel, in Channel order (SI; the resultants and the channels the
+// model lacks stay 0): what store_injury_sample writes, as a vector the integrator can carry per
+// stage and interpolate (integrate/ode_system.hpp, stage outputs).
+using InjurySample = Eigen::Matrix<double, static_cast<int>(kChannelCount), 1>;
+void injury_sample_values(const Model& m, const SimData& d, InjurySample& g);
+// Writes g as sample i of the channels the record has.
+void store_injury_values(const InjurySample& g, std::size_t i, ChannelSet& record);
 
 // Accelerometer reading (specific force, kinematic acceleration minus gravity) of segment s in
 // SAE J211 axes (x forward, y right, z down), m/s^2.

@@ -162,6 +162,20 @@ void evaluate_outputs(const Model& m, SimData& d, double t, const SimState& y) {
   compute_accelerations_and_reactions(m.occupant, d.occupant, Vec3(0, 0, -m.crash.gravity));
 }
 
+// The crash's system: SimSystem, plus the injury record's channels after every derivative
+// evaluation (stage outputs, integrate/ode_system.hpp), which Dormand-Prince interpolates for the
+// Recorder's 20 kHz samples. `enabled` false (RunOptions::evaluate_injury_samples) leaves them
+// out and the Recorder evaluates each sample instead.
+struct CrashSystem : SimSystem {
+  using Outputs = InjurySample;
+  bool enabled = true;
+  void outputs(Outputs& g) {
+    if (!enabled) return;
+    compute_accelerations_and_reactions(model.occupant, data.occupant, Vec3(0, 0, -model.crash.gravity));
+    injury_sample_values(model, data, g);
+  }
+};
+
 // Samples outputs on the fixed grids inside each accepted step, and watches for trouble.
 // The samples are evaluated in their own SimData (`out`, given the committed state of d before
 // each step's samples), not in d: d keeps the integrator's last evaluation, Dormand-Prince's FSAL
@@ -181,6 +195,7 @@ struct Recorder {
   std::string message{};
   int signal = 0;
   InstabilityBounds bounds{};
+  bool interpolate_samples = false;  // the 20 kHz samples from the stepper's stage outputs
 
   double row_time(std::size_t i) const { return std::min(static_cast<double>(i) * m.sim.output_interval, m.sim.duration); }
   double sample_time(std::size_t i) const { return static_cast<double>(i) * injury.dt_s; }
@@ -221,7 +236,33 @@ struct Recorder {
   // the step size).
   template <class View>
   void before_accept(const View& v) {
+    if (interpolate_samples && v.interpolates_outputs()) {
+      record_rows_until(v.t(), [&](double t, SimState& y) { v.interpolate(t, y); });
+      InjurySample g;
+      while (next_sample < n_injury && sample_time(next_sample) <= v.t()) {
+        v.interpolate_outputs(sample_time(next_sample), g);
+        store_injury_values(g, next_sample, injury);
+        ++next_sample;
+      }
+      return;
+    }
     record_until(v.t(), [&](double t, SimState& y) { v.interpolate(t, y); });
+  }
+
+  // The rows alone (each an evaluation at the interpolated state), when the samples come from
+  // the stage outputs.
+  void record_rows_until(double t_end, const auto& interpolate) {
+    SimState y;
+    bool synced = false;
+    while (next_row < n_rows && row_time(next_row) <= t_end) {
+      if (!synced) copy_committed_state(d, out);
+      synced = true;
+      const double t = row_time(next_row);
+      interpolate(t, y);
+      evaluate_outputs(m, out, t, y);
+      append_channel_row(m, out, t, table);
+      ++next_row;
+    }
   }
 
   template <class View>
@@ -413,10 +454,12 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   Recorder rec{m, d, out_d, opt, table, injury_record, n_rows, n_injury};
   rec.wall0 = wall0;
   rec.bounds = instability_bounds(m);
+  rec.interpolate_samples = !opt.evaluate_injury_samples && settings.method == IntegrationMethod::dormand_prince;
   IntegrationResult result;
   if (out.status == RunStatus::completed) {
     rec.record_until(0.0, [&](double, SimState& yy) { yy = y; });
-    SimSystem sys{m, d};
+    CrashSystem sys{{m, d}};
+    sys.enabled = rec.interpolate_samples;
     SimState y_end;
     result = integrate(sys, settings, 0.0, y, m.sim.duration, rec, y_end);
     if (rec.status != RunStatus::completed) {
@@ -442,7 +485,8 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
                  {"instruction_set", kInstructionSet},
                  {"steps", result.steps},
                  {"rhs_evaluations", result.rhs_evaluations},
-                 {"rejected_steps", result.rejected_steps}};
+                 {"rejected_steps", result.rejected_steps},
+                 {"injury_samples", rec.interpolate_samples ? "stage_interpolated" : "evaluated"}};
   if (!settle_json.is_null()) s["settling"] = settle_json;
   s["initial_position"] = initial;
   s["crash"] = {{"pulse_shape", to_string(m.crash.pulse.shape)},

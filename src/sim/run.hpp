@@ -26,6 +26,11 @@ struct RunOptions {
   std::function<void(const Progress&)> on_progress;
   // Set (to the signal number) by a SIGINT/SIGTERM handler; the run then stops cleanly.
   const std::atomic<int>* interrupt = nullptr;
+  // The 20 kHz injury record from an evaluation of the whole system at each sample's
+  // interpolated state, instead of (Dormand-Prince's default) the per-stage values of its
+  // channels interpolated by the method's continuous extension (run.cpp, CrashSystem). For
+  // checking the one against the other; the other integrators always evaluate.
+  bool evaluate_injury_samples = false;
 };
 
 struct RunOutput {

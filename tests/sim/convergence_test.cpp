@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <string>
 
@@ -34,29 +35,31 @@ void collect(const nlohmann::ordered_json& j, const std::string& path, std::map<
   }
 }
 
-std::map<std::string, double> peaks(const Model& base, const std::string& integrator, double rtol) {
+std::map<std::string, double> peaks(const Model& base, const std::string& integrator, double rtol,
+                                    const RunOptions& options = {}, RunOutput* kept = nullptr) {
   Model m = base;
   m.sim.integrator = integrator;
   m.sim.rtol = rtol;
   m.sim.atol = rtol / 100.0;  // the case's ratio (docs/validation.md)
-  const RunOutput out = run_simulation(m);
+  RunOutput out = run_simulation(m, options);
   EXPECT_EQ(out.status, RunStatus::completed) << integrator << " " << rtol << ": " << out.failure;
   std::map<std::string, double> p;
   collect(out.summary["peaks"], "/peaks", p);
   collect(out.summary["restraint"]["peak_tension_N"], "/restraint/peak_tension_N", p);
   collect(out.summary["injury"], "/injury", p);
+  if (kept) *kept = std::move(out);
   return p;
 }
 
 void expect_within(const std::map<std::string, double>& a, const std::map<std::string, double>& b,
-                   const std::string& what) {
+                   const std::string& what, double tolerance = 0.01, double femur_left_tolerance = 0.05) {
   ASSERT_EQ(a.size(), b.size()) << what;
   ASSERT_GT(a.size(), 30u) << "every peak of summary.json";
   for (const auto& [key, x] : a) {
     const double y = b.at(key);
     const double scale = std::max(std::abs(x), std::abs(y));
     if (scale == 0.0) continue;
-    const double limit = key == "/injury/femur_compression_l_N" ? 0.05 : 0.01;
+    const double limit = key == "/injury/femur_compression_l_N" ? femur_left_tolerance : tolerance;
     EXPECT_LE(std::abs(x - y) / scale, limit) << what << " " << key << ": " << x << " vs " << y;
   }
 }
@@ -68,6 +71,30 @@ TEST(Convergence, CamiSledPeaksWithinOnePercentOnTighteningAndBetweenIntegrators
   const auto am7 = peaks(m, "adams_moulton", 1e-7);
   expect_within(dp6, dp7, "Dormand-Prince 1e-6 -> 1e-7");
   expect_within(dp7, am7, "Dormand-Prince vs Adams-Moulton at 1e-7");
+}
+
+// The 20 kHz injury record from the stage outputs interpolated by Dormand-Prince's continuous
+// extension (the default, run.cpp CrashSystem) against a second method: the whole system
+// evaluated at every sample's interpolated state. The interpolant's error is O(h^4) in the step
+// (dense_output_test.cpp): here every figure agrees within 0.1 %, far inside the 1 % the
+// tolerance study allows (on cami-sled the largest difference is 0.03 %, the neck's 76 N
+// compression). The steps are the same (the outputs do not feed back), so channels.csv, whose
+// rows are evaluated either way, is the same bit for bit.
+TEST(Convergence, StageInterpolatedInjuryRecordAgreesWithEvaluatedSamples) {
+  const Model m = compile_model(load_case(std::string(SEATSIM_SOURCE_DIR) + "/cases/cami-sled.yaml"));
+  RunOptions evaluated;
+  evaluated.evaluate_injury_samples = true;
+  RunOutput a, b;
+  const auto interpolated_peaks = peaks(m, "dormand_prince", m.sim.rtol, {}, &a);
+  const auto evaluated_peaks = peaks(m, "dormand_prince", m.sim.rtol, evaluated, &b);
+  EXPECT_EQ(a.summary["solver"]["injury_samples"], "stage_interpolated");
+  EXPECT_EQ(b.summary["solver"]["injury_samples"], "evaluated");
+  expect_within(interpolated_peaks, evaluated_peaks, "interpolated vs evaluated samples", 0.001, 0.001);
+  EXPECT_EQ(a.summary["solver"]["rhs_evaluations"], b.summary["solver"]["rhs_evaluations"]);
+  // Bit for bit (memcmp: a column without a value holds NaN, which == would call different).
+  ASSERT_EQ(a.channels.values.size(), b.channels.values.size());
+  EXPECT_EQ(std::memcmp(a.channels.values.data(), b.channels.values.data(), a.channels.values.size() * sizeof(double)), 0)
+      << "the evaluated rows of channels.csv";
 }
 
 }  // namespace convergence_test
