@@ -72,8 +72,7 @@ class DormandPrinceStepper {
   StepTrial attempt(CountedDerivative<System>& rhs, double t, const State& y, const State& k1,
                     double h) {
     stage_ = y + (h * T::a[1][0]) * k1;
-    rhs(t + T::c[1] * h, stage_, k2_);
-    stage_outputs(rhs, 1);
+    rhs(t + T::c[1] * h, stage_, k2_);  // (no stage outputs: b_2 = d_2 = 0, g_2 is never used)
     stage_ = y + h * (T::a[2][0] * k1 + T::a[2][1] * k2_);
     rhs(t + T::c[2] * h, stage_, k3_);
     stage_outputs(rhs, 2);
@@ -117,7 +116,7 @@ class DormandPrinceStepper {
                T::d[6] * f_new_);
     if constexpr (kStageOutputs) {
       // The same extension for z' = g (z0 = 0, k_i = g_i), divided by h: o1 = dz / h,
-      // o2 = bspl / h, o3 = (dz - h g7 - bspl) / h, o4 = sum d_i g_i.
+      // o2 = bspl / h, o3 = (dz - h g7 - bspl) / h, o4 = sum d_i g_i (b_2 = d_2 = 0: no g_2).
       o1_ = T::b[0] * g_[0] + T::b[2] * g_[2] + T::b[3] * g_[3] + T::b[4] * g_[4] + T::b[5] * g_[5];
       o2_ = g_[0] - o1_;
       o3_ = o1_ - g_[6] - o2_;
@@ -179,7 +178,7 @@ class DormandPrinceStepper {
   double t0_ = 0.0, h_ = 1.0;
   State r0_, r1_, r2_, r3_, r4_;
   double error_old_ = 1.0e-4;  // Hairer's facold initial value
-  std::array<Outputs, 7> g_{};  // stage outputs: g_[0] at the step's start, g_[i] after stage i + 1
+  std::array<Outputs, 7> g_{};  // stage outputs: g_[0] at the step's start, g_[i] after stage i + 1 (g_[1] unused)
   Outputs o1_{}, o2_{}, o3_{}, o4_{};
 
   void stage_outputs(CountedDerivative<System>& rhs, int i) {
