@@ -69,7 +69,9 @@ struct LimbPass {
 };
 
 // kOutputs: also keep what limb_outputs needs in the pass (else rot, vw and vu are left unset).
-template <bool kZeroVdot, int kNvLimb, bool kOutputs>
+// kScratch: also store the accelerations in scratch_acc (only compute_inverse_dynamics promises
+// them; nothing else reads a limb's, the packs carry them).
+template <bool kZeroVdot, int kNvLimb, bool kOutputs, bool kScratch>
 inline LimbPass forward_limbs(const OccupantModel& model, OccupantData& d, [[maybe_unused]] const VecV& vdot,
                               const Vec3& gravity, const lanes4::Segments& seg, const lanes4::V3& pw,
                               const lanes4::V3& pu) {
@@ -99,8 +101,10 @@ inline LimbPass forward_limbs(const OccupantModel& model, OccupantData& d, [[may
       p.au = p.au + qdd * gather3(d.motion_subspace, seg, 6 * k + 3);
     }
   }
-  scatter3(d.scratch_acc, seg, p.aw, 0);
-  scatter3(d.scratch_acc, seg, p.au, 3);
+  if constexpr (kScratch) {
+    scatter3(d.scratch_acc, seg, p.aw, 0);
+    scatter3(d.scratch_acc, seg, p.au, 3);
+  }
   const V3 vw = gather3(d.body_velocity, seg, 0), vu = gather3(d.body_velocity, seg, 3);
   const V3 ivw = {{inertia.c[0] * vw.c[0], inertia.c[1] * vw.c[1], inertia.c[2] * vw.c[2]}};
   const V3 ivu = mass * vu;
@@ -146,8 +150,10 @@ inline void limb_outputs(const OccupantModel& model, OccupantData& d, const lane
   }
 }
 
-// kOutputs: also compute_accelerations_and_reactions' outputs of the limbs.
-template <bool kZeroVdot, bool kTau, bool kOutputs>
+// kOutputs: also compute_accelerations_and_reactions' outputs of the limbs; kScratch: also the
+// limbs' scratch_acc and scratch_force (compute_inverse_dynamics' promise; the bias forces and
+// the reactions skip those 96 stores, which nothing reads: the packs carry the values).
+template <bool kZeroVdot, bool kTau, bool kOutputs, bool kScratch>
 inline void limbs_newton_euler(const OccupantModel& model, OccupantData& d, const VecV& vdot,
                                const Vec3& gravity, [[maybe_unused]] VecV& tau) {
   using namespace lanes4;
@@ -155,11 +161,15 @@ inline void limbs_newton_euler(const OccupantModel& model, OccupantData& d, cons
   const Segments& sh = kLimbHinges;
   Segments par;
   for (int l = 0; l < 4; ++l) par[l] = kSegmentLayout[sb[l]].parent;
-  LimbPass upper = forward_limbs<kZeroVdot, 3, kOutputs>(model, d, vdot, gravity, sb, gather3(d.scratch_acc, par, 0),
-                                               gather3(d.scratch_acc, par, 3));
-  const LimbPass lower = forward_limbs<kZeroVdot, 1, kOutputs>(model, d, vdot, gravity, sh, upper.aw, upper.au);
-  scatter3(d.scratch_force, sh, lower.fw, 0);
-  scatter3(d.scratch_force, sh, lower.fu, 3);
+  LimbPass upper = forward_limbs<kZeroVdot, 3, kOutputs, kScratch>(model, d, vdot, gravity, sb,
+                                                                  gather3(d.scratch_acc, par, 0),
+                                                                  gather3(d.scratch_acc, par, 3));
+  const LimbPass lower =
+      forward_limbs<kZeroVdot, 1, kOutputs, kScratch>(model, d, vdot, gravity, sh, upper.aw, upper.au);
+  if constexpr (kScratch) {
+    scatter3(d.scratch_force, sh, lower.fw, 0);
+    scatter3(d.scratch_force, sh, lower.fu, 3);
+  }
   // Backward: the hinges' tau = S^T f (subspace_dot<1>: f1 + (s3 f3 + s5 f5)), their forces into
   // the ball lanes.
   if constexpr (kTau) {
@@ -171,8 +181,10 @@ inline void limbs_newton_euler(const OccupantModel& model, OccupantData& d, cons
   force_to_parent(lower, top, fp);
   upper.fw = upper.fw + top;
   upper.fu = upper.fu + fp;
-  scatter3(d.scratch_force, sb, upper.fw, 0);
-  scatter3(d.scratch_force, sb, upper.fu, 3);
+  if constexpr (kScratch) {
+    scatter3(d.scratch_force, sb, upper.fw, 0);
+    scatter3(d.scratch_force, sb, upper.fu, 3);
+  }
   // The balls' tau (subspace_dot<3> on S = [1; [b]x]: columns (0, s4, s5), (s3, 0, s5), (s3, s4, 0)
   // of the lower block), then their forces into the trunk, the last lane first.
   if constexpr (kTau) {
@@ -219,7 +231,8 @@ void newton_euler(const OccupantModel& model, OccupantData& d, const VecV& vdot,
   // Forward pass: the trunk, then the limbs, and their backward pass (leaves first: the
   // descending loop's order for every parent's sum); then the trunk's.
   for (int i = 0; i < lanes4::kTrunkSegments; ++i) forward_segment<kZeroVdot>(model, d, vdot, gravity, i);
-  limbs_newton_euler<kZeroVdot, kTau, kOutputs>(model, d, vdot, gravity, tau);
+  constexpr bool kScratch = !kZeroVdot && kTau && !kOutputs;  // compute_inverse_dynamics
+  limbs_newton_euler<kZeroVdot, kTau, kOutputs, kScratch>(model, d, vdot, gravity, tau);
   for (int i = lanes4::kTrunkSegments - 1; i >= 0; --i) {
     if constexpr (kTau) project_onto_subspace(kSegmentLayout[i], d.motion_subspace[i], d.scratch_force[i], tau);
     backward_segment(d, i);

@@ -15,11 +15,13 @@ void compute_inverse_dynamics(const OccupantModel& model, OccupantData& data, co
 
 // The same at vdot = 0, -(B + P + Q) of Eq. (2) (what compute_forward_dynamics solves against),
 // with the S vdot terms skipped: bit-for-bit compute_inverse_dynamics(model, data, 0, gravity, tau).
+// Of the scratch it leaves only the trunk's (segments 0..3) as compute_inverse_dynamics would:
+// the limbs' scratch_acc and scratch_force are not written (nothing reads them).
 void compute_bias_forces(const OccupantModel& model, OccupantData& data, const Vec3& gravity, VecV& tau);
 
 // Segment accelerations and joint reactions for the current data.vdot (call after
 // compute_forward_dynamics, at output time): fills body_acceleration, acceleration_body,
-// acceleration, angular_acceleration and reaction.
+// acceleration, angular_acceleration and reaction (and the trunk's scratch; not the limbs').
 void compute_accelerations_and_reactions(const OccupantModel& model, OccupantData& data,
                                          const Vec3& gravity);
 

@@ -10,6 +10,7 @@
 
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/kinematics.hpp"
+#include "dynamics/lanes4.hpp"
 #include "dynamics/spatial.hpp"
 #include "dynamics/subspace_dot.hpp"
 #include "test_model.hpp"
@@ -125,7 +126,9 @@ TEST(RneaReference, BiasAndInverseDynamicsEqualTheOldRneaBitForBit) {
         ASSERT_EQ(tau[k], tau_ref[k]) << "seed " << seed << " dof " << k;
         ++compared;
       }
-      for (int i = 0; i < kNumSegments; ++i)
+      // The bias forces leave the limbs' scratch alone (inverse_dynamics.hpp): the trunk's only.
+      const int scratch_segments = zero ? lanes4::kTrunkSegments : kNumSegments;
+      for (int i = 0; i < scratch_segments; ++i)
         for (int r = 0; r < 6; ++r) {
           ASSERT_EQ(d.scratch_force[i][r], ref.scratch_force[i][r]) << "seed " << seed << " segment " << i;
           ASSERT_EQ(d.scratch_acc[i][r], ref.scratch_acc[i][r]) << "seed " << seed << " segment " << i;
@@ -160,9 +163,11 @@ TEST(RneaReference, AccelerationsAndReactionsEqualTheOldOnesBitForBit) {
       EXPECT_TRUE(same_bits(d.acceleration_body[i], ref.acceleration_body[i])) << seed << " segment " << i;
       EXPECT_TRUE(same_bits(d.acceleration[i], ref.acceleration[i])) << seed << " segment " << i;
       EXPECT_TRUE(same_bits(d.angular_acceleration[i], ref.angular_acceleration[i])) << seed << " segment " << i;
+      compared += 4 * 3;
+      if (i >= lanes4::kTrunkSegments) continue;  // the limbs' scratch is not written (inverse_dynamics.hpp)
       EXPECT_TRUE(same_bits(d.scratch_force[i], ref.scratch_force[i])) << seed << " segment " << i;
       EXPECT_TRUE(same_bits(d.scratch_acc[i], ref.scratch_acc[i])) << seed << " segment " << i;
-      compared += 4 * 3 + 2 * 6;
+      compared += 2 * 6;
     }
     for (int j = 0; j < kNumJoints; ++j) {
       EXPECT_TRUE(same_bits(d.reaction[j].force, ref.reaction[j].force)) << seed << " joint " << j;
@@ -171,7 +176,7 @@ TEST(RneaReference, AccelerationsAndReactionsEqualTheOldOnesBitForBit) {
     }
     EXPECT_GT(d.reaction[0].force.norm(), 1.0);  // not vacuous
   }
-  EXPECT_EQ(compared, 15 * (kNumSegments * 24 + kNumJoints * 6));
+  EXPECT_EQ(compared, 15 * (kNumSegments * 12 + lanes4::kTrunkSegments * 12 + kNumJoints * 6));
 }
 
 }  // namespace rnea_reference_test
