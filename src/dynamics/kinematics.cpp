@@ -226,21 +226,9 @@ void integrate_positions(const OccupantModel&, VecQ& q, const VecV& v, double dt
   }
 }
 
-void clear_external_wrenches(OccupantData& d) {
-  for (int i = 0; i < kNumSegments; ++i) {
-    d.external_force[i].setZero();
-    d.external_moment[i].setZero();
-  }
-}
-
 void add_force_at_point(OccupantData& d, int segment, const Vec3& point, const Vec3& force) {
   d.external_force[segment] += force;
   d.external_moment[segment] += (point - d.position[segment]).cross(force);
-}
-
-void add_wrench(OccupantData& d, int segment, const Vec3& force, const Vec3& moment) {
-  d.external_force[segment] += force;
-  d.external_moment[segment] += moment;
 }
 
 }  // namespace seatsim

@@ -22,13 +22,22 @@ void normalize_positions(const OccupantModel& model, VecQ& q);
 void integrate_positions(const OccupantModel& model, VecQ& q, const VecV& v, double dt);
 
 // Sets every external force and moment to zero (start of each right-hand side).
-void clear_external_wrenches(OccupantData& data);
+// Inline, like add_wrench: a right-hand side makes 15 of these calls, ~17 instructions each
+// out of line for six additions.
+inline void clear_external_wrenches(OccupantData& data) {
+  for (int i = 0; i < kNumSegments; ++i) {
+    data.external_force[i].setZero();
+    data.external_moment[i].setZero();
+  }
+}
 // Adds a force (world axes, N) acting at a point (world, m) on a segment: the force plus its
 // moment about the segment CoM. Needs current kinematics.
 void add_force_at_point(OccupantData& data, int segment, const Vec3& point_world,
                         const Vec3& force_world);
 // Adds a force (world, N) and moment (world, N m, about the CoM) to a segment.
-void add_wrench(OccupantData& data, int segment, const Vec3& force_world,
-                const Vec3& moment_world);
+inline void add_wrench(OccupantData& data, int segment, const Vec3& force_world, const Vec3& moment_world) {
+  data.external_force[segment] += force_world;
+  data.external_moment[segment] += moment_world;
+}
 
 }  // namespace seatsim
