@@ -145,7 +145,9 @@ void evaluate_step(const Model& m, SimData& d, double t, const SimState& y, SimS
   e.belts_active = d.belts_active;
   e.history = d.history;
   e.t = t;
-  e.y = y;
+  // A plain copy (the same bits): Eigen's assignment of the 82-vector is an out-of-line
+  // unrolled loop of ~240 instructions, memcpy ~40.
+  std::memcpy(e.y.data(), y.data(), sizeof(double) * kStateSize);
 }
 
 bool holds_evaluation(const SimData& d, double t, const SimState& y, EvaluationUse use) {
