@@ -70,6 +70,9 @@ TEST(RightHandSide, AllocatesNoHeapMemory) {
   // The counter works: a vector allocates.
   const long mark = g_allocations.load();
   std::vector<double> probe(10);
+  // Stored to a volatile object, so the allocation cannot be elided (clang drops an unused one).
+  double* volatile escape = probe.data();
+  (void)escape;
   EXPECT_GT(g_allocations.load() - mark, 0);
   EXPECT_TRUE(d->vdot.allFinite());
 }

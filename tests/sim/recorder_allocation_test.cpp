@@ -136,6 +136,9 @@ TEST(RecorderAllocation, CrashStepLoopWithSamplesInTheirOwnSimDataAllocatesNothi
   // The counter works: a vector allocates.
   const long mark = ::recorder_allocation_test::g_allocations.load();
   std::vector<double> probe(10);
+  // Stored to a volatile object, so the allocation cannot be elided (clang drops an unused one).
+  double* volatile escape = probe.data();
+  (void)escape;
   EXPECT_GT(::recorder_allocation_test::g_allocations.load() - mark, 0);
 }
 
