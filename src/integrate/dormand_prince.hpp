@@ -113,15 +113,19 @@ class DormandPrinceStepper {
   void restart(double /*t*/, const State& /*f*/) {}
   void push(double /*t*/, const State& /*f*/, bool /*discontinuous*/) {}
 
-  // Hairer's PI controller (dopri5.f): fac = err^(0.2 - 0.75 beta) / err_old^beta / safety,
-  // beta = 0.04, safety 0.9, h_new / h in [0.2, 10]; after a rejection no increase.
+  // Hairer's PI controller (dopri5.f) after an accepted step: fac = err^(0.2 - 0.75 beta) /
+  // err_old^beta / safety, beta = 0.04, safety 0.9, h_new / h in [0.2, 10]. After a rejection
+  // (the driver then allows no growth) the asymptotic exponent 1/5 and safety 0.8: a second
+  // rejection costs six more calls, so the retry aims at err ~ 0.8^5 = 0.33, not dopri5.f's
+  // ~0.9^5 / err^0.03. Over the 11 example cases at 15 tolerances 1e-6 (1 + k 1e-9) that is 27 %
+  // fewer rejections and 2.3 % fewer crash calls (cami-sled alone: unchanged, +0.1 %).
   double propose(double h, double error, bool accepted) {
     if (fixed_) return h;
     constexpr double kBeta = 0.04, kSafety = 0.9, kFacMin = 0.2, kFacMax = 10.0;
+    constexpr double kRejectExponent = 0.2, kRejectSafety = 0.8;
     const double e = std::max(error, 1.0e-10);
-    const double fac11 = std::pow(e, 0.2 - 0.75 * kBeta);
-    if (!accepted) return h / std::min(1.0 / kFacMin, fac11 / kSafety);
-    double fac = fac11 / std::pow(error_old_, kBeta) / kSafety;
+    if (!accepted) return h / std::min(1.0 / kFacMin, std::pow(e, kRejectExponent) / kRejectSafety);
+    double fac = std::pow(e, 0.2 - 0.75 * kBeta) / std::pow(error_old_, kBeta) / kSafety;
     fac = std::clamp(fac, 1.0 / kFacMax, 1.0 / kFacMin);
     error_old_ = std::max(error, 1.0e-4);
     return h / fac;
