@@ -17,6 +17,13 @@ Eigen::Vector4d quat_rate(const Eigen::Vector4d& q, const Vec3& w) {
   const Quat r = qq * Quat(0.0, w.x(), w.y(), w.z());
   return 0.5 * Eigen::Vector4d(r.w(), r.x(), r.y(), r.z());
 }
+// Ones on the diagonal, zeros (of either sign) elsewhere.
+bool is_identity(const Mat3& r) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (r(i, j) != (i == j ? 1.0 : 0.0)) return false;
+  return true;
+}
 }  // namespace
 
 Vec3 aircraft_linear_acceleration(const CrashModel& m, double t) {
@@ -92,11 +99,31 @@ AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, 
     // cost; tests/crash compare the two loops bit for bit. Here k1.p = v, k2.p = v + h k1.v,
     // k3.p = v + h k2.v, k4.p = v + dt k3.v, and k3.v = k2.v (the same time).
     tr.attitude.push_back(q_fixed);  // one entry: the attitude of every point (evaluate_aircraft)
+    // The inertial acceleration, fixed_rotation * aircraft_linear_acceleration(m, t) bit for bit
+    // but with the per-call work hoisted. Without linear tables each table term is the literal
+    // + 0.0 (table_value of an empty table), so no component is -0; then, when the rotation is
+    // the identity (level sled, no yaw) and the components finite, each product sum
+    // 1 * a_i + 0 * a_j + 0 * a_k is a_i exactly, and the product is skipped.
+    const bool no_tables = m.linear_tables[0].x.empty() && m.linear_tables[1].x.empty() && m.linear_tables[2].x.empty();
+    const bool identity = no_tables && is_identity(fixed_rotation) && m.pulse.impact_direction.allFinite();
+    const Vec3 direction = m.pulse.impact_direction;
+    auto acceleration = [&](double t) __attribute__((always_inline)) -> Vec3 {
+      if (!no_tables) return fixed_rotation * aircraft_linear_acceleration(m, t);
+      const double magnitude = pulse_magnitude(m.pulse, t);
+      Vec3 a = -magnitude * direction;
+      for (int k = 0; k < 3; ++k) a[k] += 0.0;  // table_value of an empty table (turns -0 into +0)
+      if (identity && std::isfinite(magnitude)) return a;
+      return fixed_rotation * a;
+    };
     Vec3 p = Vec3::Zero(), v = m.initial_attitude * m.initial_velocity;
     const double h = 0.5 * dt, sixth = dt / 6.0;
+    // A pure function of t: the last step's t + dt is often this step's t (the same bits), and
+    // then its value is this step's first.
+    double t_end = std::numeric_limits<double>::quiet_NaN();
+    Vec3 a_end = Vec3::Zero();
     for (std::size_t i = 0; i < n; ++i) {
       const double t = static_cast<double>(i) * dt;
-      const Vec3 a1 = fixed_rotation * linear_acceleration(t);
+      const Vec3 a1 = t == t_end ? a_end : acceleration(t);
       tr.t.push_back(t);
       tr.position.push_back(p);
       tr.velocity.push_back(v);
@@ -104,10 +131,11 @@ AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, 
       tr.body_rate.push_back(m.initial_angular_velocity);
       if (i + 1 == n) break;
       const Vec3 p2 = v + h * a1;
-      const Vec3 a2 = fixed_rotation * linear_acceleration(t + 0.5 * dt);
+      const Vec3 a2 = acceleration(t + 0.5 * dt);
       const Vec3 p3 = v + h * a2;
       const Vec3 p4 = v + dt * a2;
-      const Vec3 a4 = fixed_rotation * linear_acceleration(t + dt);
+      t_end = t + dt;
+      const Vec3 a4 = a_end = acceleration(t_end);
       p += sixth * (v + 2.0 * p2 + 2.0 * p3 + p4);
       v += sixth * (a1 + 2.0 * a2 + 2.0 * a2 + a4);
     }

@@ -97,6 +97,50 @@ TEST(AircraftMotion, NonRotatingPathHasTheGeneralLoopsBits) {
   }
 }
 
+// Without acceleration tables the fast path builds the acceleration itself, and on a level sled
+// (identity attitude) skips the rotation: the same bits as the general loop for every pulse
+// shape, a delayed start, directions with zero components (-0 products) and a yawed sled.
+TEST(AircraftMotion, NonRotatingPathWithoutTablesHasTheGeneralLoopsBits) {
+  using namespace aircraft_motion_test;
+  struct Variant {
+    PulseShape shape;
+    double azimuth, elevation, yaw, start;
+  };
+  const Variant variants[] = {{PulseShape::half_sine, 0.0, 0.0, 0.0, 0.0},
+                              {PulseShape::half_sine, kPi / 2, 0.0, 0.0, 0.0},  // cos(pi/2) ~ 6e-17, not 0
+                              {PulseShape::triangle, 0.3, -0.4, 0.0, 0.013},
+                              {PulseShape::trapezoid, kPi, kPi / 2, 0.0, 0.0},
+                              {PulseShape::half_sine, 0.0, 0.0, 0.25, 0.0},  // yawed: the product is kept
+                              {PulseShape::none, 0.0, 0.0, 0.0, 0.0}};
+  for (const Variant& var : variants) {
+    PulseSpec s;
+    s.shape = var.shape;
+    s.azimuth = var.azimuth;
+    s.elevation = var.elevation;
+    s.start_time = var.start;
+    if (var.shape != PulseShape::none) {
+      s.peak = 16 * kStandardGravity;
+      if (var.shape == PulseShape::trapezoid) s.rise_time = 0.02;
+      s.duration = 0.09;
+    }
+    CrashModel m;
+    m.pulse = make_pulse(s);
+    m.initial_velocity = Vec3(13.4, 0.0, -0.5);
+    m.initial_attitude = Eigen::AngleAxisd(var.yaw, Vec3::UnitZ()).toRotationMatrix();
+    for (double dt : {1e-5, 3e-5}) {
+      const AircraftTrajectory tr = integrate_aircraft_motion(m, 0.2, dt);
+      const Reference r = general_rk4(m, 0.2, dt);
+      ASSERT_EQ(tr.position.size(), r.position.size());
+      std::size_t differing = 0;
+      for (std::size_t i = 0; i < r.position.size(); ++i)
+        differing += !same_bits(tr.position[i], r.position[i]) || !same_bits(tr.velocity[i], r.velocity[i]) ||
+                     !same_bits(tr.acceleration[i], r.acceleration[i]);
+      EXPECT_EQ(differing, 0u) << "shape " << to_string(var.shape) << " azimuth " << var.azimuth << " yaw " << var.yaw
+                               << " dt " << dt;
+    }
+  }
+}
+
 TEST(AircraftMotion, ConstantAttitudeStoredOnceEvaluatesAsWhenStoredAtEveryPoint) {
   using namespace aircraft_motion_test;
   CrashModel m = sled(16, 0.09, 13.4);
