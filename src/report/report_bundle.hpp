@@ -3,6 +3,7 @@
 // by esbuild at build time (web/build.mjs) and compiled into the binary, so report.html can be
 // written with no file at run time. Defined in the generated report_bundle.cpp (build folder).
 #include <string>
+#include <string_view>
 
 namespace seatsim {
 
@@ -10,5 +11,8 @@ namespace seatsim {
 const std::string& report_bundle_js();
 // The page CSS (uPlot's stylesheet and the report's own), safe to inline in <style>.
 const std::string& report_bundle_css();
+// The same texts where the binary holds them (read-only data): no copy, no heap pages.
+std::string_view report_bundle_js_text();
+std::string_view report_bundle_css_text();
 
 }  // namespace seatsim

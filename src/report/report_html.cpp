@@ -218,8 +218,10 @@ std::string report_case_name(const nlohmann::ordered_json& summary) {
 }
 
 void report_html_pieces(const ReportPageParts& page, const std::function<void(std::string_view)>& sink) {
-  const std::string& js = report_bundle_js();
-  const std::string& css = report_bundle_css();
+  // The bundle as the binary holds it: the std::string forms would copy 650 kB into fresh
+  // heap pages on every run.
+  const std::string_view js = report_bundle_js_text();
+  const std::string_view css = report_bundle_css_text();
   sink("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
        "<meta name=\"generator\" content=\"seatsim report\">\n"
@@ -252,7 +254,7 @@ std::string assemble_report_html(const ReportInputs& in) {
   const std::string summary = json_for_script(in.summary), model = json_for_script(in.model);
   const std::string limits = json_for_script(plot_limits_json(in.summary));
   std::string html;
-  html.reserve(report_bundle_js().size() + report_bundle_css().size() + channels.size() + summary.size() +
+  html.reserve(report_bundle_js_text().size() + report_bundle_css_text().size() + channels.size() + summary.size() +
                model.size() + 65536);
   report_html_pieces({name, summary, model, channels, limits}, [&](std::string_view piece) { html += piece; });
   return html;
