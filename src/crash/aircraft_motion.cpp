@@ -84,21 +84,23 @@ AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, 
   const std::size_t n = static_cast<std::size_t>(std::ceil(t_end / dt - 1e-9)) + 1;
   AircraftTrajectory tr;
   tr.dt = dt;
-  // Reserved up front: a 0.2 s case at 10 us is 20 001 points per column, and growing six
+  // Reserved up front: a 0.2 s case at 10 us is 20 001 points per column, and growing the
   // columns by doubling was a third of a sweep run's set-up time (bench_sweep_overhead).
-  tr.t.reserve(n);
   tr.position.reserve(n);
   tr.velocity.reserve(n);
   tr.acceleration.reserve(n);
   tr.attitude.reserve(rotating ? n : 1);
-  tr.body_rate.reserve(n);
+  tr.body_rate.reserve(rotating ? n : 1);
   if (!rotating) {
     // The same RK4 with only p and v (the attitude is q_fixed, the rate stays the initial one):
     // each stored number comes from the same floating-point operations in the same order as in
     // the general loop below (no FMA: -ffp-contract=off), so the same bits, at a third of the
     // cost; tests/crash compare the two loops bit for bit. Here k1.p = v, k2.p = v + h k1.v,
     // k3.p = v + h k2.v, k4.p = v + dt k3.v, and k3.v = k2.v (the same time).
-    tr.attitude.push_back(q_fixed);  // one entry: the attitude of every point (evaluate_aircraft)
+    // One entry each: the attitude and rate of every point (evaluate_aircraft); a constant
+    // column at 10 us was 480 kB of pages faulted in on every run.
+    tr.attitude.push_back(q_fixed);
+    tr.body_rate.push_back(m.initial_angular_velocity);
     // The inertial acceleration, fixed_rotation * aircraft_linear_acceleration(m, t) bit for bit
     // but with the per-call work hoisted. Without linear tables each table term is the literal
     // + 0.0 (table_value of an empty table), so no component is -0; then, when the rotation is
@@ -124,11 +126,9 @@ AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, 
     for (std::size_t i = 0; i < n; ++i) {
       const double t = static_cast<double>(i) * dt;
       const Vec3 a1 = t == t_end ? a_end : acceleration(t);
-      tr.t.push_back(t);
       tr.position.push_back(p);
       tr.velocity.push_back(v);
       tr.acceleration.push_back(a1);
-      tr.body_rate.push_back(m.initial_angular_velocity);
       if (i + 1 == n) break;
       const Vec3 p2 = v + h * a1;
       const Vec3 a2 = acceleration(t + 0.5 * dt);
@@ -150,7 +150,6 @@ AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, 
     // The first RK4 stage is the derivative at the tabulated point: its v' is the inertial
     // acceleration stored there (the same operations, so the same bits).
     const S k1 = deriv(t, s);
-    tr.t.push_back(t);
     tr.position.push_back(s.p);
     tr.velocity.push_back(s.v);
     tr.acceleration.push_back(k1.v);
@@ -171,12 +170,14 @@ AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, 
 }
 
 void evaluate_aircraft(const CrashModel& m, const AircraftTrajectory& tr, double t, AircraftState& out) {
-  const double tc = std::clamp(t, tr.t.front(), tr.t.back());
+  const std::size_t n = tr.size();
+  const double tc = std::clamp(t, tr.time(0), tr.time(n - 1));
   std::size_t i = static_cast<std::size_t>(std::floor(tc / tr.dt));
-  if (i + 1 >= tr.t.size()) i = tr.t.size() >= 2 ? tr.t.size() - 2 : 0;
-  const std::size_t j = std::min(i + 1, tr.t.size() - 1);
-  const double h = tr.t[j] - tr.t[i];
-  const double s = h > 0 ? (tc - tr.t[i]) / h : 0.0;
+  if (i + 1 >= n) i = n >= 2 ? n - 2 : 0;
+  const std::size_t j = std::min(i + 1, n - 1);
+  const double ti = tr.time(i);
+  const double h = tr.time(j) - ti;
+  const double s = h > 0 ? (tc - ti) / h : 0.0;
   // Cubic Hermite basis on [0, 1].
   const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
   const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
@@ -189,7 +190,8 @@ void evaluate_aircraft(const CrashModel& m, const AircraftTrajectory& tr, double
   const std::size_t qi = tr.attitude.size() == 1 ? 0 : i, qj = tr.attitude.size() == 1 ? 0 : j;
   const Quat q = tr.attitude[qi].slerp(s, tr.attitude[qj]);
   out.rotation = q.toRotationMatrix();
-  const Vec3 w_body = (1 - s) * tr.body_rate[i] + s * tr.body_rate[j];
+  const std::size_t wi = tr.body_rate.size() == 1 ? 0 : i, wj = tr.body_rate.size() == 1 ? 0 : j;
+  const Vec3 w_body = (1 - s) * tr.body_rate[wi] + s * tr.body_rate[wj];
   out.angular_velocity = out.rotation * w_body;
   out.body_acceleration = aircraft_linear_acceleration(m, tc);
   out.acceleration = out.rotation * out.body_acceleration;

@@ -38,12 +38,16 @@ struct AircraftState {
 
 // The trajectory tabulated at a fixed interval by classical RK4 (4th order; 10 us by default),
 // then interpolated by cubic Hermite polynomials: C1 in position and velocity.
+// Point i is at time i * dt (computed, not stored: the same bits as the integrator's t).
 struct AircraftTrajectory {
   double dt = 0.0;
-  std::vector<double> t;
   std::vector<Vec3> position, velocity, acceleration;  // inertial
-  std::vector<Quat> attitude;  // aircraft -> inertial; one entry when constant (no angular motion)
-  std::vector<Vec3> body_rate;                         // aircraft axes, rad/s
+  // Aircraft -> inertial, and the rate in aircraft axes (rad/s): one entry each when constant
+  // (no angular motion), which is then that of every point.
+  std::vector<Quat> attitude;
+  std::vector<Vec3> body_rate;
+  std::size_t size() const { return position.size(); }
+  double time(std::size_t i) const { return static_cast<double>(i) * dt; }
 };
 
 AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, double dt = 1e-5);

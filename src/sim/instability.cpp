@@ -36,10 +36,8 @@ InstabilityBounds instability_bounds(const Model& m) {
   double dv = 0.0, w = m.crash.initial_angular_velocity.norm();
   const Mat3 r0 = m.crash.initial_attitude;
   const Vec3 v0 = r0 * m.crash.initial_velocity;
-  for (std::size_t i = 0; i < m.trajectory->t.size(); ++i) {
-    dv = std::max(dv, (m.trajectory->velocity[i] - v0).norm());
-    w = std::max(w, m.trajectory->body_rate[i].norm());
-  }
+  for (const Vec3& v : m.trajectory->velocity) dv = std::max(dv, (v - v0).norm());
+  for (const Vec3& r : m.trajectory->body_rate) w = std::max(w, r.norm());  // one entry when constant
   b.speed_scale = dv + m.crash.gravity * m.sim.duration + 2.0 * w + 1.0;
   // Joints pass momentum from the torso to the limbs (a whip), so a light part may outrun the
   // body, but not by an order of magnitude (the energy bound below caps the whole body); an

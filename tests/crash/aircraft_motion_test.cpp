@@ -93,7 +93,8 @@ TEST(AircraftMotion, NonRotatingPathHasTheGeneralLoopsBits) {
     const Quat q = Quat(m.initial_attitude).normalized();
     ASSERT_EQ(tr.attitude.size(), 1u);  // constant: stored once
     EXPECT_EQ(tr.attitude.front().coeffs(), q.coeffs());
-    EXPECT_EQ(tr.body_rate.back(), Vec3::Zero());
+    ASSERT_EQ(tr.body_rate.size(), 1u);  // constant: stored once
+    EXPECT_EQ(tr.body_rate.front(), Vec3::Zero());
   }
 }
 
@@ -141,13 +142,14 @@ TEST(AircraftMotion, NonRotatingPathWithoutTablesHasTheGeneralLoopsBits) {
   }
 }
 
-TEST(AircraftMotion, ConstantAttitudeStoredOnceEvaluatesAsWhenStoredAtEveryPoint) {
+TEST(AircraftMotion, ConstantAttitudeAndRateStoredOnceEvaluateAsWhenStoredAtEveryPoint) {
   using namespace aircraft_motion_test;
   CrashModel m = sled(16, 0.09, 13.4);
   m.initial_attitude = Eigen::AngleAxisd(0.17, Vec3(0.3, 1.0, 0.2).normalized()).toRotationMatrix();
   const AircraftTrajectory compact = integrate_aircraft_motion(m, 0.2);
   AircraftTrajectory full = compact;
-  full.attitude.assign(full.t.size(), compact.attitude.front());
+  full.attitude.assign(full.size(), compact.attitude.front());
+  full.body_rate.assign(full.size(), compact.body_rate.front());
   std::size_t differing = 0;
   for (int k = 0; k <= 20000; ++k) {
     const double t = 0.2 * k / 20000.0 + 3.3e-7;  // between the tabulated points
@@ -167,8 +169,8 @@ TEST(AircraftMotion, HalfSineMatchesClosedFormAtEveryPoint) {
   const CrashModel m = sled(21, T, v0);
   const AircraftTrajectory tr = integrate_aircraft_motion(m, 0.2);
   double worst_v = 0, worst_x = 0;
-  for (std::size_t i = 0; i < tr.t.size(); ++i) {
-    const double t = tr.t[i], s = std::min(t, T);
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    const double t = tr.time(i), s = std::min(t, T);
     const double v = v0 - A * T / kPi * (1 - std::cos(kPi * s / T));
     const double x = v0 * t - A * T / kPi * (s - T / kPi * std::sin(kPi * s / T)) -
                      (t > T ? (A * T / kPi) * 2 * (t - T) : 0.0);
