@@ -3,6 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "io/atomic_file.hpp"
 #include "io/channels.hpp"
@@ -40,6 +43,40 @@ TEST(AtomicFile, ReplacesAnOldFileInOneStep) {
   std::string s;
   in >> s;
   EXPECT_EQ(s, "new");
+  std::filesystem::remove_all(d);
+}
+
+// Small pieces are gathered, large ones written where they lie: the file is their concatenation
+// whatever the mix of sizes (around the 8 kB gathering buffer) and order.
+TEST(AtomicFile, PiecesOfEverySizeConcatenate) {
+  const auto d = fresh_dir("atomic_pieces");
+  const std::size_t sizes[] = {0, 1, 100, 8191, 8192, 8193, 3, 70000, 8000, 300, 8192, 1, 200000, 0, 5};
+  std::string expected;
+  std::vector<std::string> pieces;
+  for (std::size_t k = 0; k < std::size(sizes); ++k) {
+    std::string p(sizes[k], '\0');
+    for (std::size_t i = 0; i < p.size(); ++i) p[i] = static_cast<char>('a' + (i * 7 + k) % 26);
+    expected += p;
+    pieces.push_back(std::move(p));
+  }
+  write_file_atomic_pieces(d / "p.txt", [&](const PieceSink& sink) {
+    for (const std::string& p : pieces) sink(p);
+  });
+  std::ifstream in(d / "p.txt", std::ios::binary);
+  const std::string back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(back, expected);
+  std::filesystem::remove_all(d);
+}
+
+TEST(AtomicFile, ProducerExceptionLeavesNoFileAndNoTemporary) {
+  const auto d = fresh_dir("atomic_throw");
+  EXPECT_THROW(write_file_atomic_pieces(d / "t.txt",
+                                        [&](const PieceSink& sink) {
+                                          sink(std::string(20000, 'x'));
+                                          throw std::runtime_error("stop");
+                                        }),
+               std::runtime_error);
+  EXPECT_TRUE(std::filesystem::is_empty(d));
   std::filesystem::remove_all(d);
 }
 
