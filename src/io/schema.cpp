@@ -23,6 +23,26 @@ Field list(std::string key, std::string doc, std::vector<Field> item) {
   f.kind = FieldKind::list;
   return f;
 }
+// A child in a braced list, moved out of it: an initializer_list's elements are const, and
+// copying every subtree once per level of nesting was half the cost of building the schema.
+// (A mutable member of a const object may be modified.)
+struct Child {
+  mutable Field field;
+  Child(Field f) : field(std::move(f)) {}  // implicit: the lists hold Fields
+};
+std::vector<Field> take(std::initializer_list<Child> children) {
+  std::vector<Field> v;
+  v.reserve(children.size());
+  for (const Child& c : children) v.push_back(std::move(c.field));
+  return v;
+}
+// The braced-list forms (preferred over the vector ones for a braced argument).
+Field section(std::string key, std::string doc, std::initializer_list<Child> children) {
+  return section(std::move(key), std::move(doc), take(children));
+}
+Field list(std::string key, std::string doc, std::initializer_list<Child> item) {
+  return list(std::move(key), std::move(doc), take(item));
+}
 Field quantity(std::string key, Dimension d, std::optional<std::string> def, std::string doc) {
   Field f;
   f.key = std::move(key);
