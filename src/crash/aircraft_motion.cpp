@@ -123,12 +123,20 @@ AircraftTrajectory integrate_aircraft_motion(const CrashModel& m, double t_end, 
     // then its value is this step's first.
     double t_end = std::numeric_limits<double>::quiet_NaN();
     Vec3 a_end = Vec3::Zero();
+    // Sized at once and written through pointers: Vec3's default constructor writes nothing, so
+    // the resize touches no page, and the loop has no capacity checks.
+    tr.position.resize(n);
+    tr.velocity.resize(n);
+    tr.acceleration.resize(n);
+    Vec3* const pos = tr.position.data();
+    Vec3* const vel = tr.velocity.data();
+    Vec3* const acc = tr.acceleration.data();
     for (std::size_t i = 0; i < n; ++i) {
       const double t = static_cast<double>(i) * dt;
       const Vec3 a1 = t == t_end ? a_end : acceleration(t);
-      tr.position.push_back(p);
-      tr.velocity.push_back(v);
-      tr.acceleration.push_back(a1);
+      pos[i] = p;
+      vel[i] = v;
+      acc[i] = a1;
       if (i + 1 == n) break;
       const Vec3 p2 = v + h * a1;
       const Vec3 a2 = acceleration(t + 0.5 * dt);
