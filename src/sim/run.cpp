@@ -77,7 +77,11 @@ json joint_resistance_json(const JointResistance& r, JointType type) {
 
 // model.json: the run's static geometry, so a report or a script can draw the run.
 json model_json(const Model& m) {
-  json j;
+  // Room for every key at once: an ordered_json object is a vector of pair<const string, json>,
+  // whose move copies the key and so is not noexcept, and growing it copied every member made
+  // so far (the segments and joints arrays) in full. The arrays are moved in, not copied.
+  json j = json::object();
+  j.get_ptr<json::object_t*>()->reserve(12);
   j["frame"] = "aircraft: x forward, y left, z up, m";
   json segs = json::array();
   for (int s = 0; s < kNumSegments; ++s) {
@@ -93,7 +97,7 @@ json model_json(const Model& m) {
     segs.push_back({{"name", std::string(kSegmentLayout[static_cast<std::size_t>(s)].name)},
                     {"mass_kg", m.occupant.segments[static_cast<std::size_t>(s)].mass},
                     {"inertia_kg_m2", vec_json(m.occupant.segments[static_cast<std::size_t>(s)].inertia)},
-                    {"surfaces", surf}});
+                    {"surfaces", std::move(surf)}});
   }
   j["occupant"] = {{"type", m.occupant_type}, {"mass_kg", total_mass(m.occupant)}};
   // Case keys that overrode a built-in property (occupant.segments / joints_override / surfaces).
@@ -102,8 +106,8 @@ json model_json(const Model& m) {
     if (a.key.rfind("occupant.segments.", 0) == 0 || a.key.rfind("occupant.joints_override.", 0) == 0 ||
         a.key.rfind("occupant.surfaces.", 0) == 0)
       overridden.push_back({{"key", a.key}, {"value", a.value}});
-  j["occupant"]["overridden"] = overridden;
-  j["segments"] = segs;
+  j["occupant"]["overridden"] = std::move(overridden);
+  j["segments"] = std::move(segs);
   json joints = json::array();
   for (int k = 0; k < kNumJoints; ++k)
     joints.push_back({{"name", std::string(kJointNames[static_cast<std::size_t>(k)])},
@@ -113,7 +117,7 @@ json model_json(const Model& m) {
                       {"in_child_m", vec_json(m.occupant.joints[static_cast<std::size_t>(k)].in_child)},
                       {"resistance", joint_resistance_json(m.occupant.resistance[static_cast<std::size_t>(k)],
                                                            kSegmentLayout[static_cast<std::size_t>(k + 1)].type)}});
-  j["joints"] = joints;
+  j["joints"] = std::move(joints);
   const auto& planes = m.contact.planes;
   j["seat"] = {{"type", "rigid"},
                {"reference_point_m", vec_json(m.seat.reference_point)},
@@ -130,7 +134,7 @@ json model_json(const Model& m) {
     for (int p : m.airbag_planes) {
       json a = plane_json(planes[static_cast<std::size_t>(p)].name, planes[static_cast<std::size_t>(p)].plane);
       a["trigger_time_s"] = planes[static_cast<std::size_t>(p)].active_from;
-      j["airbags"].push_back(a);
+      j["airbags"].push_back(std::move(a));
     }
   }
   if (m.has_restraint) {
@@ -149,7 +153,7 @@ json model_json(const Model& m) {
                                    : m.restraint.configuration == RestraintConfiguration::lap_double_harness ? "lap_double_harness"
                                    : m.restraint.configuration == RestraintConfiguration::lap_diagonal_left ? "lap_diagonal_left"
                                                                                                              : "lap_diagonal_right"},
-                  {"anchors", anchors}, {"sections", sections}};
+                  {"anchors", std::move(anchors)}, {"sections", std::move(sections)}};
   }
   return j;
 }
