@@ -130,6 +130,15 @@ TEST(ReportHtml, SummaryKeepsTheWritersKeyOrder) {
   EXPECT_NE(html.find(R"("injury":{"hic":1,"dri":2})"), std::string::npos);
 }
 
+// The page is written from the texts in read-only data (one literal each, made of the generated
+// chunks); the std::string forms are the same bytes.
+TEST(ReportHtml, BundleTextViewsAreTheStrings) {
+  EXPECT_EQ(report_bundle_js_text(), std::string_view(report_bundle_js()));
+  EXPECT_EQ(report_bundle_css_text(), std::string_view(report_bundle_css()));
+  EXPECT_EQ(report_bundle_js_text().find('\0'), std::string_view::npos);
+  EXPECT_EQ(report_bundle_js_text().back(), '\n');  // the licences' comment ends the text
+}
+
 TEST(ReportHtml, BundleIsPrintableAsciiAndCarriesLicences) {
   const std::string& js = report_bundle_js();
   ASSERT_GT(js.size(), 100000u);  // three.js and uPlot are in it
