@@ -6,6 +6,7 @@
 // v(t) = v0 - (A T/pi)(1 - cos(pi t/T)), x(t) = v0 t - (A T/pi)(t - (T/pi) sin(pi t/T)).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -73,6 +74,20 @@ CrashModel sled(double peak_g, double duration, double v0) {
 
 }  // namespace aircraft_motion_test
 
+namespace aircraft_motion_test {
+// Points of tr (over 0.2 s at dt) whose position, velocity or acceleration differ in any bit from
+// the general loop's; every point when the sizes differ.
+std::size_t points_differing_from_general_loop(const CrashModel& m, const AircraftTrajectory& tr, double dt) {
+  const Reference r = general_rk4(m, 0.2, dt);
+  if (tr.position.size() != r.position.size()) return std::max(tr.position.size(), r.position.size());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < r.position.size(); ++i)
+    differing += !same_bits(tr.position[i], r.position[i]) || !same_bits(tr.velocity[i], r.velocity[i]) ||
+                 !same_bits(tr.acceleration[i], r.acceleration[i]);
+  return differing;
+}
+}  // namespace aircraft_motion_test
+
 TEST(AircraftMotion, NonRotatingPathHasTheGeneralLoopsBits) {
   using namespace aircraft_motion_test;
   CrashModel m = sled(21, 0.1, 13.4);
@@ -83,13 +98,7 @@ TEST(AircraftMotion, NonRotatingPathHasTheGeneralLoopsBits) {
   m.linear_tables[2] = Table{{0.0, 0.02, 0.07}, {0.0, 30.0, -12.0}};
   for (double dt : {1e-5, 3e-5}) {
     const AircraftTrajectory tr = integrate_aircraft_motion(m, 0.2, dt);
-    const Reference r = general_rk4(m, 0.2, dt);
-    ASSERT_EQ(tr.position.size(), r.position.size());
-    std::size_t differing = 0;
-    for (std::size_t i = 0; i < r.position.size(); ++i)
-      differing += !same_bits(tr.position[i], r.position[i]) || !same_bits(tr.velocity[i], r.velocity[i]) ||
-                   !same_bits(tr.acceleration[i], r.acceleration[i]);
-    EXPECT_EQ(differing, 0u) << "dt " << dt;
+    EXPECT_EQ(points_differing_from_general_loop(m, tr, dt), 0u) << "dt " << dt;
     const Quat q = Quat(m.initial_attitude).normalized();
     ASSERT_EQ(tr.attitude.size(), 1u);  // constant: stored once
     EXPECT_EQ(tr.attitude.front().coeffs(), q.coeffs());
@@ -130,13 +139,7 @@ TEST(AircraftMotion, NonRotatingPathWithoutTablesHasTheGeneralLoopsBits) {
     m.initial_attitude = Eigen::AngleAxisd(var.yaw, Vec3::UnitZ()).toRotationMatrix();
     for (double dt : {1e-5, 3e-5}) {
       const AircraftTrajectory tr = integrate_aircraft_motion(m, 0.2, dt);
-      const Reference r = general_rk4(m, 0.2, dt);
-      ASSERT_EQ(tr.position.size(), r.position.size());
-      std::size_t differing = 0;
-      for (std::size_t i = 0; i < r.position.size(); ++i)
-        differing += !same_bits(tr.position[i], r.position[i]) || !same_bits(tr.velocity[i], r.velocity[i]) ||
-                     !same_bits(tr.acceleration[i], r.acceleration[i]);
-      EXPECT_EQ(differing, 0u) << "shape " << to_string(var.shape) << " azimuth " << var.azimuth << " yaw " << var.yaw
+      EXPECT_EQ(points_differing_from_general_loop(m, tr, dt), 0u) << "shape " << to_string(var.shape) << " azimuth " << var.azimuth << " yaw " << var.yaw
                                << " dt " << dt;
     }
   }
