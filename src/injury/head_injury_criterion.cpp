@@ -4,9 +4,15 @@
 #include <cmath>
 #include <vector>
 
+#include "math/pack4.hpp"
+
 namespace seatsim {
 
 namespace {
+
+using pack4::broadcast;
+using pack4::load_pack;
+using pack4::Pack4;
 
 // Block size of the branch-and-bound search (samples): 64 keeps each exact block evaluation
 // (<= 4096 pairs) cache-resident; long records use larger blocks so that at most 1024 blocks
@@ -117,21 +123,24 @@ HicResult compute_hic(std::span<const double> a_g, double dt_s, double t0_s, dou
       // turn for a strict record (v > best) finds. A d <= 0 gives v <= 0 <= best, never a record,
       // and a NaN never wins a comparison, so neither needs a test of its own. Four running
       // maxima: no chain of dependent compares through the row.
+      // The four maxima are the lanes of one pack: each lane does the scalar v_at's operations
+      // (d * d, squared, times d, times 1/k^3; no FMA), so the same doubles, four at a time.
       const auto v_at = [&](std::size_t j) { return pow5(c[j] - ci) * inv_k3[j - i]; };
-      double m0 = best, m1 = best, m2 = best, m3 = best;
+      const Pack4 ci4 = broadcast(ci);
+      Pack4 m4 = broadcast(best);
       std::size_t j = j_lo;
       for (; j + 3 <= j_hi; j += 4) {
-        const double v0 = v_at(j), v1 = v_at(j + 1), v2 = v_at(j + 2), v3 = v_at(j + 3);
-        m0 = v0 > m0 ? v0 : m0;
-        m1 = v1 > m1 ? v1 : m1;
-        m2 = v2 > m2 ? v2 : m2;
-        m3 = v3 > m3 ? v3 : m3;
+        const Pack4 d = load_pack<Pack4>(&c[j]) - ci4;
+        const Pack4 d2 = d * d;
+        const Pack4 v = d2 * d2 * d * load_pack<Pack4>(&inv_k3[j - i]);
+        m4 = v > m4 ? v : m4;
       }
+      double m0 = m4[0];
       for (; j <= j_hi; ++j) {
         const double v = v_at(j);
         m0 = v > m0 ? v : m0;
       }
-      const double m = std::max(std::max(m0, m1), std::max(m2, m3));
+      const double m = std::max(std::max(m0, m4[1]), std::max(m4[2], m4[3]));
       if (m > best) {
         for (j = j_lo; v_at(j) != m; ++j) {
         }
