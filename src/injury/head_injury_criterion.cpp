@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "math/pack4.hpp"
@@ -60,31 +61,46 @@ HicResult compute_hic(std::span<const double> a_g, double dt_s, double t0_s, dou
     w = std::min(w, static_cast<std::size_t>(ws));
   }
 
-  std::vector<double> c(n), s(n);
+  const std::size_t block = std::max(kMinBlock, (n + kMaxBlocks - 1) / kMaxBlocks);
+  const std::size_t nb = (n + block - 1) / block;
+  // One uninitialised workspace, every element written before it is read: zero-filling the five
+  // arrays cost more (1.1 M instructions over cami-sled's four searches) than their use.
+  const auto work = std::make_unique_for_overwrite<double[]>(2 * n + (w + 1) + 2 * nb);
+  double* const c = work.get();
+  double* const s = c + n;
+  double* const inv_k3 = s + n;
+  double* const cmin = inv_k3 + (w + 1);
+  double* const cmax = cmin + nb;
   c[0] = s[0] = 0.0;
+  // a+^2.5 of each sample once (the same product as before, so the same trapezoid sums).
+  const auto p25 = [&](std::size_t k) {
+    const double p = std::max(a[k], 0.0);
+    return p * p * std::sqrt(p);
+  };
+  double q0 = p25(0);
   for (std::size_t k = 1; k < n; ++k) {
     c[k] = c[k - 1] + 0.5 * (a[k - 1] + a[k]);
-    const double p0 = std::max(a[k - 1], 0.0), p1 = std::max(a[k], 0.0);
-    s[k] = s[k - 1] + 0.5 * (p0 * p0 * std::sqrt(p0) + p1 * p1 * std::sqrt(p1));
+    const double q1 = p25(k);
+    s[k] = s[k - 1] + 0.5 * (q0 + q1);
+    q0 = q1;
   }
-  std::vector<double> inv_k3(w + 1, 0.0);
+  inv_k3[0] = 0.0;
   for (std::size_t k = 1; k <= w; ++k) {
     const double kd = static_cast<double>(k);
     inv_k3[k] = 1.0 / (kd * kd * kd);
   }
 
-  const std::size_t block = std::max(kMinBlock, (n + kMaxBlocks - 1) / kMaxBlocks);
-  const std::size_t nb = (n + block - 1) / block;
-  std::vector<double> cmin(nb), cmax(nb);
   for (std::size_t b = 0; b < nb; ++b) {
     const std::size_t lo = b * block, hi = std::min(n, lo + block);
-    const auto [mn, mx] = std::minmax_element(c.begin() + static_cast<std::ptrdiff_t>(lo),
-                                              c.begin() + static_cast<std::ptrdiff_t>(hi));
+    const auto [mn, mx] = std::minmax_element(c + lo, c + hi);
     cmin[b] = *mn;
     cmax[b] = *mx;
   }
 
   std::vector<BlockPair> pairs;
+  // At most every block pair, or for a window the pairs within w / block + 2 blocks of the
+  // diagonal: no regrowth while listing.
+  pairs.reserve(std::min(nb * (nb + 1) / 2, nb * (w / block + 2)));
   for (std::size_t bi = 0; bi < nb; ++bi) {
     const std::size_t ia = bi * block, ib = std::min(n, ia + block) - 1;
     for (std::size_t bj = bi; bj < nb; ++bj) {
