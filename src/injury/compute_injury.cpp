@@ -111,17 +111,32 @@ InjuryResults compute_injury(const ChannelSet& s, const InjuryOptions& opt, Filt
   // 1. J211 filtering of every present channel with its group's class (criteria.md §6).
   Prepared p{s, {}};
   const double fs = 1.0 / s.dt_s;
+  std::vector<std::pair<int, Channel>> to_filter;  // (class, channel)
   for (const ChannelInfo& info : channel_table()) {
     if (!s.has(info.id)) continue;
     const int cfc = r.cfc[static_cast<std::size_t>(info.group)];
-    auto& out = p.filtered[static_cast<std::size_t>(info.id)];
     if (cfc > 0) {
       check_filterable(cfc, s.dt_s, info.name);
       if (!criteria_read(info.id)) continue;  // checked as before, not filtered (FilteredChannels)
-      out = filter_j211(s[info.id], s.dt_s, cfc);
+      to_filter.emplace_back(cfc, info.id);
     } else {
-      out = s[info.id];
+      p.filtered[static_cast<std::size_t>(info.id)] = s[info.id];
     }
+  }
+  // Four channels of a class at a time (filter_j211_x4 gives each filter_j211's bits); a short
+  // last group repeats its first channel in the spare lanes.
+  std::stable_sort(to_filter.begin(), to_filter.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (std::size_t k = 0; k < to_filter.size();) {
+    const int cfc = to_filter[k].first;
+    std::size_t e = k + 1;
+    while (e < to_filter.size() && e - k < 4 && to_filter[e].first == cfc) ++e;
+    std::array<std::span<const double>, 4> in;
+    for (std::size_t l = 0; l < 4; ++l) in[l] = s[to_filter[k + std::min(l, e - k - 1)].second];
+    auto out = filter_j211_x4(in, s.dt_s, cfc);
+    for (std::size_t l = 0; l < e - k; ++l)
+      p.filtered[static_cast<std::size_t>(to_filter[k + l].second)] = std::move(out[l]);
+    k = e;
   }
   for (std::size_t g = 0; g < kChannelGroupCount; ++g) {
     if (r.cfc[g] > 0 && fs < 10.0 * r.cfc[g])
@@ -181,11 +196,25 @@ InjuryResults compute_injury(const ChannelSet& s, const InjuryOptions& opt, Filt
     return s[c];
   };
   if (need(r, s, {C::kPelvisAz}, {"dri"})) {
-    std::vector<double> spinal = pelvis(C::kPelvisAz);
+    std::vector<double> spinal, ax, ay;
+    const bool all_three = s.has(C::kPelvisAx) && s.has(C::kPelvisAy);
+    if (all_three && r.dri_cfc > 0) {  // the three re-filtered together (bits as one by one)
+      check_filterable(r.dri_cfc, s.dt_s, "DRI/Brinkley pelvis input");
+      auto f = filter_j211_x4({s[C::kPelvisAz], s[C::kPelvisAx], s[C::kPelvisAy], s[C::kPelvisAy]},
+                              s.dt_s, r.dri_cfc);
+      spinal = std::move(f[0]);
+      ax = std::move(f[1]);
+      ay = std::move(f[2]);
+    } else {
+      spinal = pelvis(C::kPelvisAz);
+    }
     for (double& v : spinal) v = -v;
     r.dri = compute_dri(spinal, s.dt_s, s.t0_s);
     if (need(r, s, {C::kPelvisAx, C::kPelvisAy}, {"brinkley"})) {
-      const std::vector<double> ax = pelvis(C::kPelvisAx), ay = pelvis(C::kPelvisAy);
+      if (r.dri_cfc <= 0) {
+        ax = pelvis(C::kPelvisAx);
+        ay = pelvis(C::kPelvisAy);
+      }
       r.brinkley = compute_brinkley(ax, ay, spinal, s.dt_s, s.t0_s);
     }
   } else {

@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <memory>
+#include <stdexcept>
+#include <type_traits>
 
+#include "math/pack4.hpp"
 #include "math/types.hpp"
+
 
 namespace seatsim {
 
@@ -24,22 +29,37 @@ J211Coefficients compute_j211_coefficients(double cfc, double dt_s) {
 
 namespace {
 
+using pack4::Pack4;
+
+// The passes are written once for a double and for a pack of four channels: each lane of a
+// Pack4 does exactly the double's operations, so a channel filtered in a pack gets the same bits.
+template <typename T>
+T splat(double v) {
+  if constexpr (std::is_same_v<T, double>)
+    return v;
+  else
+    return pack4::broadcast(v);
+}
+
 // One pass of the 2-pole recursion in place, outputs 0 and 1 initialised with the mean of the
 // first (up to) 10 inputs (ISO 6487 Annex A start-up).
-void run_two_pole(const J211Coefficients& c, std::vector<double>& x) {
+template <typename T>
+void run_two_pole(const J211Coefficients& c, std::vector<T>& x) {
   const std::size_t n = x.size();
   if (n < 3) return;
   const std::size_t m = std::min<std::size_t>(10, n);
-  double mean = 0.0;
+  T mean = splat<T>(0.0);
   for (std::size_t i = 0; i < m; ++i) mean += x[i];
-  mean /= static_cast<double>(m);
-  double x2 = x[0], x1 = x[1];  // X[t-2], X[t-1]
-  double y2 = mean, y1 = mean;  // Y[t-2], Y[t-1]
+  mean /= splat<T>(static_cast<double>(m));
+  const T a0 = splat<T>(c.a0), a1 = splat<T>(c.a1), a2 = splat<T>(c.a2), b1 = splat<T>(c.b1),
+          b2 = splat<T>(c.b2);
+  T x2 = x[0], x1 = x[1];  // X[t-2], X[t-1]
+  T y2 = mean, y1 = mean;  // Y[t-2], Y[t-1]
   x[0] = mean;
   x[1] = mean;
   for (std::size_t t = 2; t < n; ++t) {
-    const double x0 = x[t];
-    const double y0 = c.a0 * x0 + c.a1 * x1 + c.a2 * x2 + c.b1 * y1 + c.b2 * y2;
+    const T x0 = x[t];
+    const T y0 = a0 * x0 + a1 * x1 + a2 * x2 + b1 * y1 + b2 * y2;
     x2 = x1;
     x1 = x0;
     y2 = y1;
@@ -52,8 +72,9 @@ void run_two_pole(const J211Coefficients& c, std::vector<double>& x) {
 // with the same operations in the same order (so the same numbers as reversing, filtering and
 // reversing back), and only the outputs that land on w[ext, ext + n) kept, in y. The pass stops
 // once it has passed w[ext]: the outputs beyond are discarded anyway.
-void run_two_pole_backward(const J211Coefficients& c, const std::vector<double>& w, std::size_t ext, std::size_t n,
-                           double* y) {
+template <typename T>
+void run_two_pole_backward(const J211Coefficients& c, const std::vector<T>& w, std::size_t ext, std::size_t n,
+                           T* y) {
   const std::size_t size = w.size();
   const auto at = [&](std::size_t t) { return w[size - 1 - t]; };  // the reversed sequence
   if (size < 3) {  // run_two_pole leaves so short a sequence as it is
@@ -61,24 +82,26 @@ void run_two_pole_backward(const J211Coefficients& c, const std::vector<double>&
     return;
   }
   const std::size_t m = std::min<std::size_t>(10, size);
-  double mean = 0.0;
+  T mean = splat<T>(0.0);
   for (std::size_t i = 0; i < m; ++i) mean += at(i);
-  mean /= static_cast<double>(m);
+  mean /= splat<T>(static_cast<double>(m));
   // Reversed index t is w's index size - 1 - t; kept when that is in [ext, ext + n).
-  const auto keep = [&](std::size_t t, double v) {
+  const auto keep = [&](std::size_t t, T v) {
     const std::size_t j = size - 1 - t;
     if (j >= ext && j < ext + n) y[j - ext] = v;
   };
-  double x2 = at(0), x1 = at(1);
-  double y2 = mean, y1 = mean;
+  const T a0 = splat<T>(c.a0), a1 = splat<T>(c.a1), a2 = splat<T>(c.a2), b1 = splat<T>(c.b1),
+          b2 = splat<T>(c.b2);
+  T x2 = at(0), x1 = at(1);
+  T y2 = mean, y1 = mean;
   keep(0, mean);
   keep(1, mean);
   const std::size_t t_end = size - ext;  // reversed index of w[ext], plus one
   // Below t = ext the outputs land on the extension past x's end (w index >= ext + n), from
   // there on on x itself (t < t_end keeps the index >= ext): two loops, no test per sample.
   const auto step = [&](std::size_t t) {
-    const double x0 = at(t);
-    const double y0 = c.a0 * x0 + c.a1 * x1 + c.a2 * x2 + c.b1 * y1 + c.b2 * y2;
+    const T x0 = at(t);
+    const T y0 = a0 * x0 + a1 * x1 + a2 * x2 + b1 * y1 + b2 * y2;
     x2 = x1;
     x1 = x0;
     y2 = y1;
@@ -90,29 +113,66 @@ void run_two_pole_backward(const J211Coefficients& c, const std::vector<double>&
   for (std::size_t t = t_kept; t < t_end; ++t) y[size - 1 - t - ext] = step(t);
 }
 
+// Extension length (see the header): at least ISO 6487's 10 ms (and 100 samples), and long
+// enough for the start-up transient of each pass to decay by 1e-7: the complex pole pair has
+// radius sqrt(-b2).
+std::size_t extension(const J211Coefficients& c, double dt_s, std::size_t n) {
+  const auto ten_ms = static_cast<std::size_t>(std::lround(0.01 / dt_s));
+  const double radius = std::sqrt(std::max(-c.b2, 1e-300));
+  const auto decay = static_cast<std::size_t>(std::ceil(std::log(1e-7) / std::log(radius)));
+  return std::min(n - 1, std::max({std::size_t{100}, ten_ms, decay}));
+}
+
+// Point-reflected extension keeps value and slope continuous at both ends:
+// w[ext - 1 - k] = 2 x[0] - x[k + 1], w[ext + n + k] = 2 x[n - 1] - x[n - 2 - k]; then both
+// passes, the result in y[0, n).
+template <typename T, typename At>
+void filter_extended(const J211Coefficients& c, std::size_t n, std::size_t ext, At x, T* y) {
+  std::vector<T> w;
+  w.reserve(n + 2 * ext);
+  const T two = splat<T>(2.0);
+  for (std::size_t k = ext; k-- > 0;) w.push_back(two * x(0) - x(k + 1));
+  for (std::size_t k = 0; k < n; ++k) w.push_back(x(k));
+  for (std::size_t k = 0; k < ext; ++k) w.push_back(two * x(n - 1) - x(n - 2 - k));
+  run_two_pole(c, w);
+  run_two_pole_backward(c, w, ext, n, y);
+}
+
 }  // namespace
 
 std::vector<double> filter_j211(std::span<const double> x, double dt_s, double cfc) {
   const std::size_t n = x.size();
   if (n < 2) return {x.begin(), x.end()};
   const J211Coefficients c = compute_j211_coefficients(cfc, dt_s);
-  // Extension: at least ISO 6487's 10 ms (and 100 samples), and long enough for the start-up
-  // transient of each pass to decay by 1e-7: the complex pole pair has radius sqrt(-b2).
-  const auto ten_ms = static_cast<std::size_t>(std::lround(0.01 / dt_s));
-  const double radius = std::sqrt(std::max(-c.b2, 1e-300));
-  const auto decay = static_cast<std::size_t>(std::ceil(std::log(1e-7) / std::log(radius)));
-  const std::size_t ext = std::min(n - 1, std::max({std::size_t{100}, ten_ms, decay}));
-  // Point-reflected extension keeps value and slope continuous at both ends:
-  // w[ext - 1 - k] = 2 x[0] - x[k + 1], w[ext + n + k] = 2 x[n - 1] - x[n - 2 - k].
-  std::vector<double> w;
-  w.reserve(n + 2 * ext);
-  for (std::size_t k = ext; k-- > 0;) w.push_back(2.0 * x[0] - x[k + 1]);
-  w.insert(w.end(), x.begin(), x.end());
-  for (std::size_t k = 0; k < ext; ++k) w.push_back(2.0 * x[n - 1] - x[n - 2 - k]);
-  run_two_pole(c, w);
   std::vector<double> y(n);
-  run_two_pole_backward(c, w, ext, n, y.data());
+  filter_extended<double>(c, n, extension(c, dt_s, n), [&](std::size_t k) { return x[k]; },
+                          y.data());
   return y;
+}
+
+std::array<std::vector<double>, 4> filter_j211_x4(const std::array<std::span<const double>, 4>& x,
+                                                  double dt_s, double cfc) {
+  const std::size_t n = x[0].size();
+  std::array<std::vector<double>, 4> out;
+  for (std::size_t l = 0; l < 4; ++l)
+    if (x[l].size() != n) throw std::invalid_argument("filter_j211_x4: channels differ in length");
+  if (n < 2) {
+    for (std::size_t l = 0; l < 4; ++l) out[l].assign(x[l].begin(), x[l].end());
+    return out;
+  }
+  const J211Coefficients c = compute_j211_coefficients(cfc, dt_s);
+  // Uninitialised: every element is written once (zero-filling first cost callgrind more than
+  // the filtering's own stores).
+  const auto y = std::make_unique_for_overwrite<Pack4[]>(n);
+  filter_extended<Pack4>(c, n, extension(c, dt_s, n),
+                         [&](std::size_t k) { return Pack4{x[0][k], x[1][k], x[2][k], x[3][k]}; },
+                         y.get());
+  // Lanes to rows of one scratch, then each row copied out whole (no per-element push_back).
+  const auto rows = std::make_unique_for_overwrite<double[]>(4 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t l = 0; l < 4; ++l) rows[l * n + k] = y[k][l];
+  for (std::size_t l = 0; l < 4; ++l) out[l].assign(rows.get() + l * n, rows.get() + (l + 1) * n);
+  return out;
 }
 
 double j211_gain(double cfc, double dt_s, double f_hz) {

@@ -1,6 +1,7 @@
 #pragma once
 // SAE J211-1 (Mar 1995) Appendix C channel-frequency-class filter: a 2-pole Butterworth low-pass
 // run forward, then backward over the result (phaseless, 4-pole overall). criteria.md §6.2.
+#include <array>
 #include <span>
 #include <vector>
 
@@ -27,6 +28,12 @@ J211Coefficients compute_j211_coefficients(double cfc, double dt_s);
 // are dropped at the end.
 // Returns a copy filtered; an empty or 1-sample input is returned unchanged.
 std::vector<double> filter_j211(std::span<const double> x, double dt_s, double cfc);
+
+// filter_j211 of four channels of equal length at once, one per lane of a four-wide pack: each
+// output bit for bit filter_j211 of its input, for about the instructions of one channel.
+// Throws std::invalid_argument if the lengths differ.
+std::array<std::vector<double>, 4> filter_j211_x4(const std::array<std::span<const double>, 4>& x,
+                                                  double dt_s, double cfc);
 
 // Magnitude of the forward+backward filter at frequency f_hz (Hz): |H(e^{j w dt})|^2 of the
 // 2-pole section. For documentation and corridor checks.
