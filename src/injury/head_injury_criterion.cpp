@@ -20,6 +20,9 @@ using pack4::Pack4;
 // (~0.5 M block pairs for an unlimited window) are listed.
 constexpr std::size_t kMinBlock = 64;
 constexpr std::size_t kMaxBlocks = 1024;
+// Row chunk of the exact evaluation (samples): 16 measured best on cami-sled (8: 3.06 M, 16:
+// 2.62 M, 32: 2.74 M instructions for the four whole-record searches, against 2.93 M unchunked).
+constexpr std::size_t kChunk = 16;
 
 double pow5(double d) {
   const double d2 = d * d;
@@ -65,12 +68,14 @@ HicResult compute_hic(std::span<const double> a_g, double dt_s, double t0_s, dou
   const std::size_t nb = (n + block - 1) / block;
   // One uninitialised workspace, every element written before it is read: zero-filling the five
   // arrays cost more (1.1 M instructions over cami-sled's four searches) than their use.
-  const auto work = std::make_unique_for_overwrite<double[]>(2 * n + (w + 1) + 2 * nb);
+  const std::size_t nq = (n + kChunk - 1) / kChunk;
+  const auto work = std::make_unique_for_overwrite<double[]>(2 * n + (w + 1) + 2 * nb + nq);
   double* const c = work.get();
   double* const s = c + n;
   double* const inv_k3 = s + n;
   double* const cmin = inv_k3 + (w + 1);
   double* const cmax = cmin + nb;
+  double* const chunk_max = cmax + nb;
   c[0] = s[0] = 0.0;
   // a+^2.5 of each sample once (the same product as before, so the same trapezoid sums).
   const auto p25 = [&](std::size_t k) {
@@ -90,6 +95,8 @@ HicResult compute_hic(std::span<const double> a_g, double dt_s, double t0_s, dou
     inv_k3[k] = 1.0 / (kd * kd * kd);
   }
 
+  for (std::size_t q = 0; q < nq; ++q)
+    chunk_max[q] = *std::max_element(c + q * kChunk, c + std::min(n, q * kChunk + kChunk));
   for (std::size_t b = 0; b < nb; ++b) {
     const std::size_t lo = b * block, hi = std::min(n, lo + block);
     const auto [mn, mx] = std::minmax_element(c + lo, c + hi);
@@ -144,21 +151,37 @@ HicResult compute_hic(std::span<const double> a_g, double dt_s, double t0_s, dou
       const auto v_at = [&](std::size_t j) { return pow5(c[j] - ci) * inv_k3[j - i]; };
       const Pack4 ci4 = broadcast(ci);
       Pack4 m4 = broadcast(best);
-      std::size_t j = j_lo;
-      for (; j + 3 <= j_hi; j += 4) {
-        const Pack4 d = load_pack<Pack4>(&c[j]) - ci4;
-        const Pack4 d2 = d * d;
-        const Pack4 v = d2 * d2 * d * load_pack<Pack4>(&inv_k3[j - i]);
-        m4 = v > m4 ? v : m4;
+      // The row in chunks of kChunk samples; a chunk whose largest C gives pow5(D) / k^3 <= best
+      // at its shortest k holds no record. That bound is exact in floating point (each rounding
+      // is monotone, inv_k3 non-increasing), and a skipped chunk has every v <= best < m, so
+      // the first-j scan below finds the same j.
+      double m0 = best;
+      for (std::size_t cs = j_lo; cs <= j_hi;) {
+        const std::size_t q = cs / kChunk;
+        const std::size_t ce = std::min(j_hi, q * kChunk + kChunk - 1);
+        const double dq = chunk_max[q] - ci;
+        if (!(dq > 0.0) || pow5(dq) * inv_k3[cs - i] <= best) {
+          cs = ce + 1;
+          continue;
+        }
+        std::size_t j = cs;
+        for (; j + 3 <= ce; j += 4) {
+          const Pack4 d = load_pack<Pack4>(&c[j]) - ci4;
+          const Pack4 d2 = d * d;
+          const Pack4 v = d2 * d2 * d * load_pack<Pack4>(&inv_k3[j - i]);
+          m4 = v > m4 ? v : m4;
+        }
+        for (; j <= ce; ++j) {
+          const double v = v_at(j);
+          m0 = v > m0 ? v : m0;
+        }
+        cs = ce + 1;
       }
-      double m0 = m4[0];
-      for (; j <= j_hi; ++j) {
-        const double v = v_at(j);
-        m0 = v > m0 ? v : m0;
-      }
+      m0 = std::max(m0, m4[0]);
       const double m = std::max(std::max(m0, m4[1]), std::max(m4[2], m4[3]));
       if (m > best) {
-        for (j = j_lo; v_at(j) != m; ++j) {
+        std::size_t j = j_lo;
+        for (; v_at(j) != m; ++j) {
         }
         best = m;
         bi_best = i;

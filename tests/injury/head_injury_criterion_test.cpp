@@ -293,6 +293,33 @@ TEST(Hic, RowMaximaGiveThePreviousSearchsBitsAndTimes) {
   }
 }
 
+// Several equal maxima in different block pairs (a periodic record of small integers, so equal
+// windows give equal doubles), long flat stretches and a lone spike: the chunk-pruned, packed
+// search still reports the previous search's value bits and its t1/t2 (the same tie-breaking).
+TEST(Hic, RepeatedEqualMaximaGiveThePreviousSearchsTimes) {
+  for (std::size_t period : {7u, 64u, 100u, 333u}) {
+    for (std::size_t n : {700u, 2001u, 4001u}) {
+      std::vector<double> a(n, 0.0);
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t ph = k % period;
+        a[k] = ph < period / 2 ? static_cast<double>(10 + ph % 5) : -2.0;
+      }
+      std::vector<double> flat(n, 40.0);
+      flat[n / 2] = 400.0;
+      for (const auto* rec : {&a, &flat}) {
+        for (double w : {0.0005, 0.015, 0.036, 0.05, kUnlimitedWindow}) {
+          const HicResult now = compute_hic(*rec, kDt, 0.0, w, 0, n - 1);
+          const HicResult before = previous_compute_hic(*rec, kDt, 0.0, w, 0, n - 1);
+          EXPECT_EQ(std::bit_cast<std::uint64_t>(now.value), std::bit_cast<std::uint64_t>(before.value))
+              << period << " " << n << " " << w;
+          EXPECT_EQ(now.t1_s, before.t1_s) << period << " " << n << " " << w;
+          EXPECT_EQ(now.t2_s, before.t2_s) << period << " " << n << " " << w;
+        }
+      }
+    }
+  }
+}
+
 // Head-contact HIC looks only inside [t_a, t_b]; the 23/27/29.562 rule caps t2 - t1 at 0.05 s:
 // a 100 g x 60 ms rectangle gives 100^2.5 x 0.05 = 5000 there, 100^2.5 x 0.06 = 6000 without.
 TEST(Hic, ContactIntervalAndRotorcraftWindow) {
