@@ -2,17 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
+
+#include "math/pack4.hpp"
 
 namespace seatsim {
 
 namespace {
+
+using pack4::broadcast;
+using pack4::load_pack;
+using pack4::Pack4;
 
 // Block size of the branch-and-bound search (samples): 64 keeps each exact block evaluation
 // (<= 4096 pairs) cache-resident; long records use larger blocks so that at most 1024 blocks
 // (~0.5 M block pairs for an unlimited window) are listed.
 constexpr std::size_t kMinBlock = 64;
 constexpr std::size_t kMaxBlocks = 1024;
+// Row chunk of the exact evaluation (samples): 16 measured best on cami-sled (8: 3.06 M, 16:
+// 2.62 M, 32: 2.74 M instructions for the four whole-record searches, against 2.93 M unchunked).
+constexpr std::size_t kChunk = 16;
 
 double pow5(double d) {
   const double d2 = d * d;
@@ -54,31 +64,50 @@ HicResult compute_hic(std::span<const double> a_g, double dt_s, double t0_s, dou
     w = std::min(w, static_cast<std::size_t>(ws));
   }
 
-  std::vector<double> c(n), s(n);
+  const std::size_t block = std::max(kMinBlock, (n + kMaxBlocks - 1) / kMaxBlocks);
+  const std::size_t nb = (n + block - 1) / block;
+  // One uninitialised workspace, every element written before it is read: zero-filling the five
+  // arrays cost more (1.1 M instructions over cami-sled's four searches) than their use.
+  const std::size_t nq = (n + kChunk - 1) / kChunk;
+  const auto work = std::make_unique_for_overwrite<double[]>(2 * n + (w + 1) + 2 * nb + nq);
+  double* const c = work.get();
+  double* const s = c + n;
+  double* const inv_k3 = s + n;
+  double* const cmin = inv_k3 + (w + 1);
+  double* const cmax = cmin + nb;
+  double* const chunk_max = cmax + nb;
   c[0] = s[0] = 0.0;
+  // a+^2.5 of each sample once (the same product as before, so the same trapezoid sums).
+  const auto p25 = [&](std::size_t k) {
+    const double p = std::max(a[k], 0.0);
+    return p * p * std::sqrt(p);
+  };
+  double q0 = p25(0);
   for (std::size_t k = 1; k < n; ++k) {
     c[k] = c[k - 1] + 0.5 * (a[k - 1] + a[k]);
-    const double p0 = std::max(a[k - 1], 0.0), p1 = std::max(a[k], 0.0);
-    s[k] = s[k - 1] + 0.5 * (p0 * p0 * std::sqrt(p0) + p1 * p1 * std::sqrt(p1));
+    const double q1 = p25(k);
+    s[k] = s[k - 1] + 0.5 * (q0 + q1);
+    q0 = q1;
   }
-  std::vector<double> inv_k3(w + 1, 0.0);
+  inv_k3[0] = 0.0;
   for (std::size_t k = 1; k <= w; ++k) {
     const double kd = static_cast<double>(k);
     inv_k3[k] = 1.0 / (kd * kd * kd);
   }
 
-  const std::size_t block = std::max(kMinBlock, (n + kMaxBlocks - 1) / kMaxBlocks);
-  const std::size_t nb = (n + block - 1) / block;
-  std::vector<double> cmin(nb), cmax(nb);
+  for (std::size_t q = 0; q < nq; ++q)
+    chunk_max[q] = *std::max_element(c + q * kChunk, c + std::min(n, q * kChunk + kChunk));
   for (std::size_t b = 0; b < nb; ++b) {
     const std::size_t lo = b * block, hi = std::min(n, lo + block);
-    const auto [mn, mx] = std::minmax_element(c.begin() + static_cast<std::ptrdiff_t>(lo),
-                                              c.begin() + static_cast<std::ptrdiff_t>(hi));
+    const auto [mn, mx] = std::minmax_element(c + lo, c + hi);
     cmin[b] = *mn;
     cmax[b] = *mx;
   }
 
   std::vector<BlockPair> pairs;
+  // At most every block pair, or for a window the pairs within w / block + 2 blocks of the
+  // diagonal: no regrowth while listing.
+  pairs.reserve(std::min(nb * (nb + 1) / 2, nb * (w / block + 2)));
   for (std::size_t bi = 0; bi < nb; ++bi) {
     const std::size_t ia = bi * block, ib = std::min(n, ia + block) - 1;
     for (std::size_t bj = bi; bj < nb; ++bj) {
@@ -117,23 +146,42 @@ HicResult compute_hic(std::span<const double> a_g, double dt_s, double t0_s, dou
       // turn for a strict record (v > best) finds. A d <= 0 gives v <= 0 <= best, never a record,
       // and a NaN never wins a comparison, so neither needs a test of its own. Four running
       // maxima: no chain of dependent compares through the row.
+      // The four maxima are the lanes of one pack: each lane does the scalar v_at's operations
+      // (d * d, squared, times d, times 1/k^3; no FMA), so the same doubles, four at a time.
       const auto v_at = [&](std::size_t j) { return pow5(c[j] - ci) * inv_k3[j - i]; };
-      double m0 = best, m1 = best, m2 = best, m3 = best;
-      std::size_t j = j_lo;
-      for (; j + 3 <= j_hi; j += 4) {
-        const double v0 = v_at(j), v1 = v_at(j + 1), v2 = v_at(j + 2), v3 = v_at(j + 3);
-        m0 = v0 > m0 ? v0 : m0;
-        m1 = v1 > m1 ? v1 : m1;
-        m2 = v2 > m2 ? v2 : m2;
-        m3 = v3 > m3 ? v3 : m3;
+      const Pack4 ci4 = broadcast(ci);
+      Pack4 m4 = broadcast(best);
+      // The row in chunks of kChunk samples; a chunk whose largest C gives pow5(D) / k^3 <= best
+      // at its shortest k holds no record. That bound is exact in floating point (each rounding
+      // is monotone, inv_k3 non-increasing), and a skipped chunk has every v <= best < m, so
+      // the first-j scan below finds the same j.
+      double m0 = best;
+      for (std::size_t cs = j_lo; cs <= j_hi;) {
+        const std::size_t q = cs / kChunk;
+        const std::size_t ce = std::min(j_hi, q * kChunk + kChunk - 1);
+        const double dq = chunk_max[q] - ci;
+        if (!(dq > 0.0) || pow5(dq) * inv_k3[cs - i] <= best) {
+          cs = ce + 1;
+          continue;
+        }
+        std::size_t j = cs;
+        for (; j + 3 <= ce; j += 4) {
+          const Pack4 d = load_pack<Pack4>(&c[j]) - ci4;
+          const Pack4 d2 = d * d;
+          const Pack4 v = d2 * d2 * d * load_pack<Pack4>(&inv_k3[j - i]);
+          m4 = v > m4 ? v : m4;
+        }
+        for (; j <= ce; ++j) {
+          const double v = v_at(j);
+          m0 = v > m0 ? v : m0;
+        }
+        cs = ce + 1;
       }
-      for (; j <= j_hi; ++j) {
-        const double v = v_at(j);
-        m0 = v > m0 ? v : m0;
-      }
-      const double m = std::max(std::max(m0, m1), std::max(m2, m3));
+      m0 = std::max(m0, m4[0]);
+      const double m = std::max(std::max(m0, m4[1]), std::max(m4[2], m4[3]));
       if (m > best) {
-        for (j = j_lo; v_at(j) != m; ++j) {
+        std::size_t j = j_lo;
+        for (; v_at(j) != m; ++j) {
         }
         best = m;
         bi_best = i;
