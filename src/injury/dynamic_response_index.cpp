@@ -121,7 +121,6 @@ DriResult compute_dri(std::span<const double> spinal_accel_m_s2, double dt_s, do
 BrinkleyResult compute_brinkley(std::span<const double> ax_m_s2, std::span<const double> ay_m_s2,
                                 std::span<const double> az_m_s2, double dt_s, double t0_s,
                                 const BrinkleyModel& model) {
-  BrinkleyResult r;
   const std::array<std::span<const double>, 3> in{ax_m_s2, ay_m_s2, az_m_s2};
   const std::size_t n = std::min({ax_m_s2.size(), ay_m_s2.size(), az_m_s2.size()});
   std::array<std::vector<double>, 3> dr_pos, dr_neg;
@@ -134,6 +133,13 @@ BrinkleyResult compute_brinkley(std::span<const double> ax_m_s2, std::span<const
     dr_pos = {std::move(xy[0]), std::move(xy[2]), std::move(zz[0])};
     dr_neg = {std::move(xy[1]), std::move(xy[3]), std::move(zz[1])};
   }
+  return brinkley_from_responses(dr_pos, dr_neg, n, dt_s, t0_s, model);
+}
+
+BrinkleyResult brinkley_from_responses(std::array<std::vector<double>, 3>& dr_pos,
+                                       std::array<std::vector<double>, 3>& dr_neg, std::size_t n, double dt_s,
+                                       double t0_s, const BrinkleyModel& model) {
+  BrinkleyResult r;
   for (int axis = 0; axis < 3; ++axis) {
     const SdofParameters pp = model.positive[axis].sdof, pn = model.negative[axis].sdof;
     for (std::size_t k = 0; k < n; ++k) {

@@ -82,5 +82,10 @@ struct BrinkleyResult {
 BrinkleyResult compute_brinkley(std::span<const double> ax_m_s2, std::span<const double> ay_m_s2,
                                 std::span<const double> az_m_s2, double dt_s, double t0_s,
                                 const BrinkleyModel& model = {});
+// The same from the six SDOF displacement responses (m; dr_pos[a], dr_neg[a]: axis a with its
+// + and - parameters, n samples each): compute_brinkley's second half, scaled in place to DR.
+BrinkleyResult brinkley_from_responses(std::array<std::vector<double>, 3>& dr_pos,
+                                       std::array<std::vector<double>, 3>& dr_neg, std::size_t n, double dt_s,
+                                       double t0_s, const BrinkleyModel& model);
 
 }  // namespace seatsim

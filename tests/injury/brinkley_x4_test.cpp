@@ -19,41 +19,17 @@
 namespace seatsim {
 namespace brinkley_x4_test {
 
+// The previous compute_brinkley: the six responses one call each, then the shared second half.
 BrinkleyResult one_by_one(std::span<const double> ax, std::span<const double> ay, std::span<const double> az,
                           double dt_s, double t0_s, const BrinkleyModel& model) {
-  BrinkleyResult r;
   const std::array<std::span<const double>, 3> in{ax, ay, az};
   const std::size_t n = std::min({ax.size(), ay.size(), az.size()});
   std::array<std::vector<double>, 3> dr_pos, dr_neg;
   for (int axis = 0; axis < 3; ++axis) {
-    const SdofParameters pp = model.positive[axis].sdof, pn = model.negative[axis].sdof;
-    dr_pos[axis] = compute_sdof_response(in[axis].first(n), dt_s, pp);
-    dr_neg[axis] = compute_sdof_response(in[axis].first(n), dt_s, pn);
-    for (std::size_t k = 0; k < n; ++k) {
-      dr_pos[axis][k] *= pp.omega_rad_s * pp.omega_rad_s / kStandardGravity;
-      dr_neg[axis][k] *= pn.omega_rad_s * pn.omega_rad_s / kStandardGravity;
-      r.dr_max[axis] = std::max(r.dr_max[axis], dr_pos[axis][k]);
-      r.dr_min[axis] = std::min(r.dr_min[axis], dr_neg[axis][k]);
-    }
+    dr_pos[axis] = compute_sdof_response(in[axis].first(n), dt_s, model.positive[axis].sdof);
+    dr_neg[axis] = compute_sdof_response(in[axis].first(n), dt_s, model.negative[axis].sdof);
   }
-  for (int level = 0; level < 3; ++level) {
-    r.beta_t_s[level] = t0_s;
-    for (std::size_t k = 0; k < n; ++k) {
-      double sum = 0.0;
-      for (int axis = 0; axis < 3; ++axis) {
-        const double up = std::max(dr_pos[axis][k], 0.0) / model.positive[axis].limits[level];
-        const double down = std::max(-dr_neg[axis][k], 0.0) / model.negative[axis].limits[level];
-        const double ratio = std::max(up, down);
-        sum += ratio * ratio;
-      }
-      const double beta = std::sqrt(sum);
-      if (beta > r.beta[level]) {
-        r.beta[level] = beta;
-        r.beta_t_s[level] = t0_s + static_cast<double>(k) * dt_s;
-      }
-    }
-  }
-  return r;
+  return brinkley_from_responses(dr_pos, dr_neg, n, dt_s, t0_s, model);
 }
 
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
