@@ -56,7 +56,6 @@ struct NullObserver {
 
 namespace detail {
 
-// True for a stepper whose y_new() is already projected (and f_new() evaluated there).
 // True for a stepper that interpolates the system's stage outputs (Dormand-Prince with a system
 // that has them: ode_system.hpp).
 template <class Stepper, class System>
@@ -68,6 +67,7 @@ constexpr bool interpolates_outputs() {
   }
 }
 
+// True for a stepper whose y_new() is already projected (and f_new() evaluated there).
 template <class Stepper>
 constexpr bool projects_end_state() {
   if constexpr (requires { Stepper::kProjectsEndState; }) {
