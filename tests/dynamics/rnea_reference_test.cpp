@@ -97,18 +97,25 @@ bool same_bits(const M& a, const M& b) {
   return std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
 }
 
+// A random state (speed scale `speed`) with its kinematics and a random external wrench on
+// every segment drawn from rng (which the caller goes on drawing from).
+void load_randomly(const OccupantModel& m, OccupantData& d, unsigned state_seed, double speed, std::mt19937& rng) {
+  testing::set_random_state(d, state_seed, speed);
+  compute_kinematics(m, d);
+  clear_external_wrenches(d);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < kNumSegments; ++i)
+    add_wrench(d, i, 80.0 * Vec3(u(rng), u(rng), u(rng)), 6.0 * Vec3(u(rng), u(rng), u(rng)));
+}
+
 TEST(RneaReference, BiasAndInverseDynamicsEqualTheOldRneaBitForBit) {
   int compared = 0;
   for (unsigned seed = 1; seed <= 15; ++seed) {
     const OccupantModel m = testing::make_random_model(seed);
     OccupantData d;
-    testing::set_random_state(d, seed + 700, 2.0);
-    compute_kinematics(m, d);
-    clear_external_wrenches(d);
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (int i = 0; i < kNumSegments; ++i)
-      add_wrench(d, i, 80.0 * Vec3(u(rng), u(rng), u(rng)), 6.0 * Vec3(u(rng), u(rng), u(rng)));
+    load_randomly(m, d, seed + 700, 2.0, rng);
     const Vec3 g(0.7, -0.4, -kStandardGravity);
     VecV vdot;
     for (int k = 0; k < kNv; ++k) vdot[k] = 3.0 * u(rng);
@@ -146,13 +153,9 @@ TEST(RneaReference, AccelerationsAndReactionsEqualTheOldOnesBitForBit) {
   for (unsigned seed = 1; seed <= 15; ++seed) {
     const OccupantModel m = testing::make_random_model(seed + 40);
     OccupantData d;
-    testing::set_random_state(d, seed + 900, seed % 4 == 0 ? 0.0 : 2.0);
-    compute_kinematics(m, d);
-    clear_external_wrenches(d);
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (int i = 0; i < kNumSegments; ++i)
-      add_wrench(d, i, 80.0 * Vec3(u(rng), u(rng), u(rng)), 6.0 * Vec3(u(rng), u(rng), u(rng)));
+    load_randomly(m, d, seed + 900, seed % 4 == 0 ? 0.0 : 2.0, rng);
     for (int k = 0; k < kNv; ++k) d.vdot[k] = 3.0 * u(rng);
     const Vec3 g(0.7, -0.4, -kStandardGravity);
     OccupantData ref = d;
