@@ -197,8 +197,8 @@ InjuryResults compute_injury(const ChannelSet& s, const InjuryOptions& opt, Filt
   };
   if (need(r, s, {C::kPelvisAz}, {"dri"})) {
     std::vector<double> spinal, ax, ay;
-    const bool all_three = s.has(C::kPelvisAx) && s.has(C::kPelvisAy);
-    if (all_three && r.dri_cfc > 0) {  // the three re-filtered together (bits as one by one)
+    const bool together = s.has(C::kPelvisAx) && s.has(C::kPelvisAy) && r.dri_cfc > 0;
+    if (together) {  // the three re-filtered together (bits as one by one)
       check_filterable(r.dri_cfc, s.dt_s, "DRI/Brinkley pelvis input");
       auto f = filter_j211_x4({s[C::kPelvisAz], s[C::kPelvisAx], s[C::kPelvisAy], s[C::kPelvisAy]},
                               s.dt_s, r.dri_cfc);
@@ -211,7 +211,7 @@ InjuryResults compute_injury(const ChannelSet& s, const InjuryOptions& opt, Filt
     for (double& v : spinal) v = -v;
     r.dri = compute_dri(spinal, s.dt_s, s.t0_s);
     if (need(r, s, {C::kPelvisAx, C::kPelvisAy}, {"brinkley"})) {
-      if (r.dri_cfc <= 0) {
+      if (!together) {
         ax = pelvis(C::kPelvisAx);
         ay = pelvis(C::kPelvisAy);
       }
