@@ -9,9 +9,11 @@ CMAKE_FLAGS ?=
 deps:
 	@bash tools/deps.sh
 
+# A new build folder gets Ninja and clang (both installed by deps; tools/test.sh says why clang);
+# an existing folder keeps the generator and compiler it was configured with.
 build: deps
-	cmake -S . -B $(BUILD) $(if $(wildcard $(BUILD)/CMakeCache.txt),,$(if $(shell command -v ninja),-G Ninja)) \
-	  -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD) $(if $(wildcard $(BUILD)/CMakeCache.txt),,$(if $(shell command -v ninja),-G Ninja) \
+	  $(if $(shell command -v clang++),-DCMAKE_CXX_COMPILER=clang++)) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j $(JOBS)
 
 demo: build

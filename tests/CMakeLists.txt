@@ -11,7 +11,9 @@ include(GoogleTest)
 # keep the build's level (issue 11, docs/performance.md). -DSEATSIM_TEST_COMPILE_OPTIONS= (empty)
 # compiles every test at the build's level.
 set(SEATSIM_TEST_COMPILE_OPTIONS "-O0" CACHE STRING "Extra compile options for test sources (default -O0)")
-set(numeric_test_folders contact dynamics occupant sim)
+set(numeric_test_folders contact crash dynamics occupant sim)
+# crash: the aircraft-motion tests check the fast path against an RK4 loop of their own, 20 000
+# points a run: 30 s of the sanitizer stage at -O0, 4 s in Release.
 
 # Precompiled headers for the test programs (issue 11): GoogleTest, Eigen, nlohmann-json, fmt and
 # the standard headers the tests use, parsed once per build instead of once per test program.
@@ -46,6 +48,13 @@ endif()
 # tests/<folder>/*.cpp -> test_<folder>, one gtest program per source folder (plus physics/ and
 # regression/), each linked against the whole core so a test may use any module it needs.
 file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+# The programs that take longest to compile first: Ninja starts ready jobs in the order the
+# targets are defined, and with tests/sim last (37-41 s) each build of `make test` ended on one
+# core for ~20 s.
+foreach(slow sim dynamics integrate)
+  list(REMOVE_ITEM test_dirs ${CMAKE_CURRENT_SOURCE_DIR}/${slow})
+endforeach()
+list(PREPEND test_dirs ${CMAKE_CURRENT_SOURCE_DIR}/sim ${CMAKE_CURRENT_SOURCE_DIR}/dynamics ${CMAKE_CURRENT_SOURCE_DIR}/integrate)
 foreach(dir ${test_dirs})
   get_filename_component(name ${dir} NAME)
   # fuzz/: the libFuzzer target, below. reference/ reruns the example cases end to end against

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # `make test`: the whole suite in stages, each one's wall time printed at the end (issue 11).
 #   deps        tools/deps.sh (Debian and npm packages)
-#   build       Release build in $BUILD (default build/): the default targets (the benches are not
-#               among them: bench/CMakeLists.txt); the test
+#   build       Release build in $BUILD (default build/) with clang: the default targets (the benches
+#               are not among them: bench/CMakeLists.txt); the test
 #               programs' own code at -O0 but for the numeric folders (tests/CMakeLists.txt); lld links
 #   tests       ctest in $BUILD
 #   asan-build  clang build in $ASAN_BUILD (default build-asan/) of seatsim_core, the CLI, the test
@@ -62,9 +62,19 @@ generator() {
   if [[ ! -f "$1/CMakeCache.txt" ]] && command -v ninja >/dev/null 2>&1; then echo "-G Ninja"; fi
 }
 
+# The Release build uses clang too, in a new folder (an existing one keeps its compiler): on this
+# code it builds the Release folder in 172 s against GCC 12's 262-311 s (2 cores; the test
+# programs share precompiled headers with clang, tests/CMakeLists.txt), the suite runs in 27
+# against 37 s, and the 11 example cases give the same bytes as GCC's build (no FMA, the same
+# libm; callgrind on cami-sled: 309.2M against 311.1M instructions). docs/performance.md,
+# "Session 11". GCC still builds the project (-DCMAKE_CXX_COMPILER=g++); CI no longer does.
+release_compiler() {
+  if [[ ! -f "$1/CMakeCache.txt" ]] && command -v clang++ >/dev/null 2>&1; then echo "-DCMAKE_CXX_COMPILER=clang++"; fi
+}
+
 configure_and_build() {
   # shellcheck disable=SC2046,SC2086
-  cmake -S . -B "$BUILD" $(generator "$BUILD") -DCMAKE_BUILD_TYPE=Release $CMAKE_FLAGS
+  cmake -S . -B "$BUILD" $(generator "$BUILD") $(release_compiler "$BUILD") -DCMAKE_BUILD_TYPE=Release $CMAKE_FLAGS
   cmake --build "$BUILD" -j "$JOBS"
 }
 
