@@ -19,12 +19,13 @@ set(numeric_test_folders contact crash dynamics occupant sim)
 # the standard headers the tests use, parsed once per build instead of once per test program.
 # Two hosts, one per set of flags, because a PCH is only valid for the flags it was made with
 # (-O0 defines no __OPTIMIZE__): test_pch (SEATSIM_TEST_COMPILE_OPTIONS) and test_pch_numeric (the
-# build's level). On by default with clang (the sanitizer build of `make test`): tests/io's unity
+# build's level). On by default with clang (both build folders of `make test`): tests/io's unity
 # file at -O0 took 2.1-2.5 s user CPU with it against 5.6-5.9 s without, the PCH itself 5.1 s.
 # Off by default with GCC: there it saved ~2 s a test file but a PCH took ~25 s to make (189 MB),
 # no gain over the ~17 test programs; and GCC 12 -O3 then raised a false -Warray-bounds in
-# tests/sim (std::string operator+ inlined differently). Keep includes honest either way: the
-# GCC build compiles every test without it.
+# tests/sim (std::string operator+ inlined differently). Keep includes honest: a test file that
+# leans on a header only the PCH brings in still builds in `make test` (both folders use the
+# PCH), but fails in a GCC build or with -DSEATSIM_PCH=OFF.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(_pch_default ON)
 else()
