@@ -20,6 +20,7 @@
 
 #include <fmt/format.h>
 
+#include "../sanitizer_share.hpp"
 #include "io/shortest_double.hpp"
 
 namespace seatsim {
@@ -95,9 +96,9 @@ TEST(ShortestDouble, IntegersAndPowersOfTwo) {
 
 TEST(ShortestDouble, RandomBitPatterns) {
   std::mt19937_64 rng(20261214);
-  for (int i = 0; i < 1'000'000; ++i) ASSERT_TRUE(round_trips(std::bit_cast<double>(rng())));
+  for (long i = 0; i < test::sanitizer_share(1'000'000); ++i) ASSERT_TRUE(round_trips(std::bit_cast<double>(rng())));
   // Subnormals: exponent field zero, random significand.
-  for (int i = 0; i < 200'000; ++i) ASSERT_TRUE(round_trips(std::bit_cast<double>(rng() & 0x800fffffffffffffull)));
+  for (long i = 0; i < test::sanitizer_share(200'000); ++i) ASSERT_TRUE(round_trips(std::bit_cast<double>(rng() & 0x800fffffffffffffull)));
 }
 
 TEST(ShortestDouble, RandomValuesOfARunsMagnitudes) {
@@ -106,7 +107,7 @@ TEST(ShortestDouble, RandomValuesOfARunsMagnitudes) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
   std::uniform_int_distribution<int> exponent(-8, 17);
-  for (int i = 0; i < 500'000; ++i) ASSERT_TRUE(round_trips(mantissa(rng) * std::pow(10.0, exponent(rng))));
+  for (long i = 0; i < test::sanitizer_share(500'000); ++i) ASSERT_TRUE(round_trips(mantissa(rng) * std::pow(10.0, exponent(rng))));
   for (int i = 0; i <= 100000; ++i) ASSERT_TRUE(round_trips(i * 0.0005));
   for (int i = 0; i <= 100000; ++i) ASSERT_TRUE(round_trips(i * 1e-5));
 }
@@ -135,16 +136,17 @@ TEST(ShortestDouble, DigitsAreFmtsDragonboxOverEveryBinaryExponent) {
       check((e << 52) | m);
     for (int i = 0; i < 200; ++i) check((e << 52) | (rng() & ((std::uint64_t{1} << 52) - 1)));
   }
-  for (int i = 0; i < 2'000'000; ++i) check(rng() & 0x7fffffffffffffffull);
+  for (long i = 0; i < test::sanitizer_share(2'000'000); ++i) check(rng() & 0x7fffffffffffffffull);
   EXPECT_EQ(bad, 0);
 }
 
 TEST(ShortestDouble, EightDigitBlocksExhaustive) {
-  // Every n < 10^8 against a decimal odometer counting alongside (the fixed-point method's claim).
+  // Every n < 10^8 against a decimal odometer counting alongside (the fixed-point method's claim);
+  // under the sanitizers every n < 10^7 (all blocks with a leading 0).
   char got[8];
   char want[8] = {'0', '0', '0', '0', '0', '0', '0', '0'};
   int bad = 0;
-  for (std::uint32_t n = 0; n < 100'000'000u; ++n) {
+  for (std::uint32_t n = 0; n < static_cast<std::uint32_t>(test::sanitizer_share(100'000'000)); ++n) {
     write_eight_digits(got, n);
     bad += std::memcmp(got, want, 8) != 0;
     for (int k = 7; k >= 0 && ++want[k] > '9'; --k) want[k] = '0';
