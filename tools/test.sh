@@ -63,11 +63,11 @@ generator() {
 }
 
 # The Release build uses clang too, in a new folder (an existing one keeps its compiler): on this
-# code it builds the Release folder in 172 s against GCC 12's 262-311 s (2 cores; the test
-# programs share precompiled headers with clang, tests/CMakeLists.txt), the suite runs in 27
-# against 37 s, and the 11 example cases give the same bytes as GCC's build (no FMA, the same
-# libm; callgrind on cami-sled: 309.2M against 311.1M instructions). docs/performance.md,
-# "Session 11". GCC still builds the project (-DCMAKE_CXX_COMPILER=g++); CI no longer does.
+# code clang takes 0.71x GCC 12's CPU time (five of the largest files compiled by both at the same
+# time; the test programs share precompiled headers with clang, tests/CMakeLists.txt), and the 11
+# example cases give the same bytes as GCC's build (no FMA, the same libm; callgrind on
+# cami-sled: 309.2M against 311.1M instructions). docs/performance.md, "Session 11". GCC still
+# builds the project (-DCMAKE_CXX_COMPILER=g++); CI no longer does.
 release_compiler() {
   if [[ ! -f "$1/CMakeCache.txt" ]] && command -v clang++ >/dev/null 2>&1; then echo "-DCMAKE_CXX_COMPILER=clang++"; fi
 }
