@@ -371,6 +371,40 @@ void check_restraint_model(const RestraintModel& m) {
   if (m.buckle_max_iterations < 1) throw std::invalid_argument("restraint.buckle_max_iterations must be >= 1");
 }
 
+namespace {
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool same_bits(const Vec3& a, const Vec3& b) {
+  return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z());
+}
+bool same_bits(const ForceDeflectionState& a, const ForceDeflectionState& b) {
+  return same_bits(a.max_deflection, b.max_deflection) && same_bits(a.unload_deflection, b.unload_deflection) &&
+         same_bits(a.unload_force, b.unload_force) && same_bits(a.reload_deflection, b.reload_deflection) &&
+         same_bits(a.reload_force, b.reload_force) && same_bits(a.deflection, b.deflection) && a.branch == b.branch &&
+         same_bits(a.curve_deflection, b.curve_deflection) && same_bits(a.curve_force, b.curve_force) &&
+         same_bits(a.turn_force, b.turn_force);
+}
+bool same_bits(const BeltSectionState& a, const BeltSectionState& b) {
+  const InertiaReelState &ra = a.reel, &rb = b.reel;
+  return same_bits(a.contact, b.contact) && same_bits(a.contact_origin, b.contact_origin) &&
+         same_bits(a.split, b.split) && same_bits(a.webbing[0], b.webbing[0]) && same_bits(a.webbing[1], b.webbing[1]) &&
+         ra.locked == rb.locked && same_bits(ra.lock_time, rb.lock_time) && same_bits(ra.payout, rb.payout) &&
+         same_bits(ra.payout_at_lock, rb.payout_at_lock) && same_bits(ra.last_rate, rb.last_rate) &&
+         same_bits(ra.spool, rb.spool);
+}
+
+}  // namespace
+
+bool same_restraint_state(const RestraintState& a, const RestraintState& b) {
+  for (int i = 0; i < kBeltSectionCount; ++i)
+    if (!same_bits(a.sections[i], b.sections[i])) return false;
+  const SubmariningState &sa = a.submarining, &sb = b.submarining;
+  return same_bits(a.buckle_position, b.buckle_position) && a.buckle_on_pelvis == b.buckle_on_pelvis &&
+         same_bits(a.buckle_on_pelvis_at, b.buckle_on_pelvis_at) && same_bits(a.buckle_origin, b.buckle_origin) &&
+         same_bits(a.buckle_slide, b.buckle_slide) && sa.occurred == sb.occurred && same_bits(sa.time, sb.time) &&
+         same_bits(sa.margin_at_onset, sb.margin_at_onset) && same_bits(sa.max_margin, sb.max_margin);
+}
+
 double section_path_length(const RestraintModel& m, const RestraintState& s, const RestraintInput& in, int i) {
   const BeltSectionModel& sm = m.sections[i];
   const RestraintBodyMotion& body = motion_of(in, sm.body);

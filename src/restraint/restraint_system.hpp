@@ -212,6 +212,12 @@ void compute_section_forces(const BeltSectionModel& m, const BeltSectionState& s
 // least-length position), buckle at `buckle_position` (world), fresh hysteresis.
 RestraintState make_restraint_state(const RestraintModel& m, const RestraintInput& in, const Vec3& buckle_position);
 
+// Whether two states are the same bit for bit: every field, doubles by their bits (so -0 and +0
+// differ and a NaN equals itself). Everything the restraint functions read of a state is in it, so
+// a fit loop whose pass leaves the state as it found it has reached a fixed point: further passes
+// would repeat that pass exactly, and it may stop there with the same result.
+bool same_restraint_state(const RestraintState& a, const RestraintState& b);
+
 // Path length (m) of a section for the current state: use it with fit_free_length() to fit the
 // belts at the initial position.
 double section_path_length(const RestraintModel& m, const RestraintState& s, const RestraintInput& in, int section);
