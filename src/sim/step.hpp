@@ -58,6 +58,16 @@ SimState pack_state(const OccupantData& occ);
 void update_restraint_input(const Model& m, SimData& d);
 // The paper's initialisation: with the occupant settled, fit each belt section's free length to its
 // path (minus the preload's stretch, plus the slack) and start the belt state there.
-void fit_belts(Model& m, SimData& d);
+// kBeltFitPasses passes of a fit to the current paths and kBeltFitRelaxations relaxations of
+// belts and buckle; fixed_point stops once the state stops changing (the same bits as the full count).
+inline constexpr int kBeltFitPasses = 20;
+inline constexpr int kBeltFitRelaxations = 5;
+enum class BeltFitStop { fixed_point, full_count };
+struct BeltFit {
+  int passes = 0;       // fits to the trial preload done
+  int relaxations = 0;  // relaxations done in all
+  bool fixed_point = false;  // stopped because a pass left the state unchanged
+};
+BeltFit fit_belts(Model& m, SimData& d, BeltFitStop stop = BeltFitStop::fixed_point);
 
 }  // namespace seatsim
