@@ -6,6 +6,10 @@
 #include <cstring>
 #include <limits>
 
+#if defined(__SSSE3__)
+#include <tmmintrin.h>
+#endif
+
 #include "report/report_bundle.hpp"
 #include "report/rule_checks.hpp"
 
@@ -38,6 +42,27 @@ void append_base64(std::string& out, std::string_view bytes) {
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
   const std::size_t whole = bytes.size() / 3 * 3;
   std::size_t i = 0;
+#if defined(__SSSE3__)
+  // Twelve bytes (four groups) a step from one 16-byte read, while 16 remain readable (W. Mula
+  // and D. Lemire, "Faster Base64 Encoding and Decoding Using AVX2 Instructions", 2018, in its
+  // SSE form): each group's bytes [a b c] spread to the 32-bit lane [b a c b], its four 6-bit
+  // fields moved to the lane's four bytes by two masks, a high and a low multiply, then each
+  // field turned into its character by adding the offset of its range (A-Z, a-z, 0-9, +, /).
+  // The same characters as the table below (tests/report/report_html_test).
+  const __m128i spread = _mm_set_epi8(10, 11, 9, 10, 7, 8, 6, 7, 4, 5, 3, 4, 1, 2, 0, 1);
+  const __m128i offsets = _mm_setr_epi8('a' - 26, '0' - 52, '0' - 52, '0' - 52, '0' - 52, '0' - 52, '0' - 52,
+                                        '0' - 52, '0' - 52, '0' - 52, '0' - 52, '+' - 62, '/' - 63, 'A', 0, 0);
+  for (; i + 16 <= bytes.size(); i += 12, p += 16) {
+    const __m128i in = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(b + i)), spread);
+    const __m128i hi = _mm_mulhi_epu16(_mm_and_si128(in, _mm_set1_epi32(0x0fc0fc00)), _mm_set1_epi32(0x04000040));
+    const __m128i lo = _mm_mullo_epi16(_mm_and_si128(in, _mm_set1_epi32(0x003f03f0)), _mm_set1_epi32(0x01000010));
+    const __m128i field = _mm_or_si128(hi, lo);  // 0..63 in each byte, in output order
+    // Offset index: 0..51 -> 0 then 0..25 -> 13 ('A'), 52..61 -> 1..10 ('0'), 62 -> 11, 63 -> 12.
+    __m128i k = _mm_subs_epu8(field, _mm_set1_epi8(51));
+    k = _mm_or_si128(k, _mm_and_si128(_mm_cmpgt_epi8(_mm_set1_epi8(26), field), _mm_set1_epi8(13)));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm_add_epi8(_mm_shuffle_epi8(offsets, k), field));
+  }
+#endif
   // Six bytes (two groups) a step from one 8-byte big-endian read, while 8 bytes remain readable.
   for (; i + 8 <= bytes.size(); i += 6, p += 8) {
     std::uint64_t v;

@@ -2,6 +2,7 @@
 // independent decoder, and the script-embedding rules of the HTML standard.
 #include "report/report_html.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -69,6 +70,36 @@ TEST(ReportHtml, Base64MatchesRfc4648TestVectors) {
   for (char& c : random) c = static_cast<char>(rng() & 0xff);
   for (std::size_t cut : {random.size(), random.size() - 1, random.size() - 2})
     EXPECT_EQ(decode_base64(encode_base64(random.substr(0, cut))), random.substr(0, cut));
+}
+
+// A character at a time from RFC 4648 §4, independently of the encoder's tables and vector loop.
+std::string reference_base64(const std::string& s) {
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, s.size() - i);
+    unsigned v = 0;
+    for (std::size_t k = 0; k < 3; ++k) v = (v << 8) | (k < n ? static_cast<unsigned char>(s[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? alphabet[(v >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
+TEST(ReportHtml, Base64EqualsACharacterAtATimeEncoderAtEveryLength) {
+  // Every length across the 12-byte vector steps, the 6-byte steps and the padded tails, at
+  // every alignment of a 64-byte window; the random bytes give each 6-bit field in each lane.
+  std::mt19937 rng(12);
+  std::string random(4096, '\0');
+  for (char& c : random) c = static_cast<char>(rng() & 0xff);
+  for (std::size_t start = 0; start < 16; ++start)
+    for (std::size_t len = 0; len <= 64; ++len) {
+      const std::string part = random.substr(start, len);
+      ASSERT_EQ(encode_base64(part), reference_base64(part)) << start << " " << len;
+    }
+  EXPECT_EQ(encode_base64(random), reference_base64(random));
+  std::string all;
+  for (int i = 0; i < 256 * 3; ++i) all += static_cast<char>((i * 37) & 0xff);
+  EXPECT_EQ(encode_base64(all), reference_base64(all));
 }
 
 TEST(ReportHtml, ChannelPackRoundTripsFloat32LittleEndian) {
