@@ -44,8 +44,7 @@ T splat(double v) {
 // One pass of the 2-pole recursion in place, outputs 0 and 1 initialised with the mean of the
 // first (up to) 10 inputs (ISO 6487 Annex A start-up).
 template <typename T>
-void run_two_pole(const J211Coefficients& c, std::vector<T>& x) {
-  const std::size_t n = x.size();
+void run_two_pole(const J211Coefficients& c, T* x, std::size_t n) {
   if (n < 3) return;
   const std::size_t m = std::min<std::size_t>(10, n);
   T mean = splat<T>(0.0);
@@ -70,15 +69,15 @@ void run_two_pole(const J211Coefficients& c, std::vector<T>& x) {
 
 // The second (backward) pass: run_two_pole over w read from its end, as if w were reversed,
 // with the same operations in the same order (so the same numbers as reversing, filtering and
-// reversing back), and only the outputs that land on w[ext, ext + n) kept, in y. The pass stops
-// once it has passed w[ext]: the outputs beyond are discarded anyway.
-template <typename T>
-void run_two_pole_backward(const J211Coefficients& c, const std::vector<T>& w, std::size_t ext, std::size_t n,
-                           T* y) {
-  const std::size_t size = w.size();
+// reversing back), and only the outputs that land on w[ext, ext + n) kept, by put(k, value)
+// for output k = index - ext. The pass stops once it has passed w[ext]: the outputs beyond are
+// discarded anyway.
+template <typename T, typename Put>
+void run_two_pole_backward(const J211Coefficients& c, const T* w, std::size_t size, std::size_t ext, std::size_t n,
+                           Put put) {
   const auto at = [&](std::size_t t) { return w[size - 1 - t]; };  // the reversed sequence
   if (size < 3) {  // run_two_pole leaves so short a sequence as it is
-    for (std::size_t k = 0; k < n; ++k) y[k] = w[ext + k];
+    for (std::size_t k = 0; k < n; ++k) put(k, w[ext + k]);
     return;
   }
   const std::size_t m = std::min<std::size_t>(10, size);
@@ -88,7 +87,7 @@ void run_two_pole_backward(const J211Coefficients& c, const std::vector<T>& w, s
   // Reversed index t is w's index size - 1 - t; kept when that is in [ext, ext + n).
   const auto keep = [&](std::size_t t, T v) {
     const std::size_t j = size - 1 - t;
-    if (j >= ext && j < ext + n) y[j - ext] = v;
+    if (j >= ext && j < ext + n) put(j - ext, v);
   };
   const T a0 = splat<T>(c.a0), a1 = splat<T>(c.a1), a2 = splat<T>(c.a2), b1 = splat<T>(c.b1),
           b2 = splat<T>(c.b2);
@@ -110,7 +109,7 @@ void run_two_pole_backward(const J211Coefficients& c, const std::vector<T>& w, s
   };
   const std::size_t t_kept = std::min(std::max<std::size_t>(ext, 2), t_end);
   for (std::size_t t = 2; t < t_kept; ++t) step(t);
-  for (std::size_t t = t_kept; t < t_end; ++t) y[size - 1 - t - ext] = step(t);
+  for (std::size_t t = t_kept; t < t_end; ++t) put(size - 1 - t - ext, step(t));
 }
 
 // Extension length (see the header): at least ISO 6487's 10 ms (and 100 samples), and long
@@ -125,17 +124,20 @@ std::size_t extension(const J211Coefficients& c, double dt_s, std::size_t n) {
 
 // Point-reflected extension keeps value and slope continuous at both ends:
 // w[ext - 1 - k] = 2 x[0] - x[k + 1], w[ext + n + k] = 2 x[n - 1] - x[n - 2 - k]; then both
-// passes, the result in y[0, n).
-template <typename T, typename At>
-void filter_extended(const J211Coefficients& c, std::size_t n, std::size_t ext, At x, T* y) {
-  std::vector<T> w;
-  w.reserve(n + 2 * ext);
+// passes, the result by put(k, value), k in [0, n).
+template <typename T, typename At, typename Put>
+void filter_extended(const J211Coefficients& c, std::size_t n, std::size_t ext, At x, Put put) {
+  // Uninitialised, and written through a pointer: every element is written once, first.
+  const std::size_t size = n + 2 * ext;
+  const auto work = std::make_unique_for_overwrite<T[]>(size);
+  T* const w = work.get();
   const T two = splat<T>(2.0);
-  for (std::size_t k = ext; k-- > 0;) w.push_back(two * x(0) - x(k + 1));
-  for (std::size_t k = 0; k < n; ++k) w.push_back(x(k));
-  for (std::size_t k = 0; k < ext; ++k) w.push_back(two * x(n - 1) - x(n - 2 - k));
-  run_two_pole(c, w);
-  run_two_pole_backward(c, w, ext, n, y);
+  const T x0 = x(0), xn = x(n - 1);
+  for (std::size_t k = 0; k < ext; ++k) w[ext - 1 - k] = two * x0 - x(k + 1);
+  for (std::size_t k = 0; k < n; ++k) w[ext + k] = x(k);
+  for (std::size_t k = 0; k < ext; ++k) w[ext + n + k] = two * xn - x(n - 2 - k);
+  run_two_pole(c, w, size);
+  run_two_pole_backward(c, w, size, ext, n, put);
 }
 
 }  // namespace
@@ -145,8 +147,9 @@ std::vector<double> filter_j211(std::span<const double> x, double dt_s, double c
   if (n < 2) return {x.begin(), x.end()};
   const J211Coefficients c = compute_j211_coefficients(cfc, dt_s);
   std::vector<double> y(n);
+  double* const out = y.data();
   filter_extended<double>(c, n, extension(c, dt_s, n), [&](std::size_t k) { return x[k]; },
-                          y.data());
+                          [out](std::size_t k, double v) { out[k] = v; });
   return y;
 }
 
@@ -161,17 +164,17 @@ std::array<std::vector<double>, 4> filter_j211_x4(const std::array<std::span<con
     return out;
   }
   const J211Coefficients c = compute_j211_coefficients(cfc, dt_s);
-  // Uninitialised: every element is written once (zero-filling first cost callgrind more than
-  // the filtering's own stores).
-  const auto y = std::make_unique_for_overwrite<Pack4[]>(n);
+  // The backward pass writes each lane straight into its channel (no pack scratch to transpose).
+  std::array<double*, 4> lane{};
+  for (std::size_t l = 0; l < 4; ++l) {
+    out[l].resize(n);
+    lane[l] = out[l].data();
+  }
   filter_extended<Pack4>(c, n, extension(c, dt_s, n),
                          [&](std::size_t k) { return Pack4{x[0][k], x[1][k], x[2][k], x[3][k]}; },
-                         y.get());
-  // Lanes to rows of one scratch, then each row copied out whole (no per-element push_back).
-  const auto rows = std::make_unique_for_overwrite<double[]>(4 * n);
-  for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t l = 0; l < 4; ++l) rows[l * n + k] = y[k][l];
-  for (std::size_t l = 0; l < 4; ++l) out[l].assign(rows.get() + l * n, rows.get() + (l + 1) * n);
+                         [lane](std::size_t k, const Pack4& v) {
+                           for (std::size_t l = 0; l < 4; ++l) lane[l][k] = v[l];
+                         });
   return out;
 }
 
