@@ -377,7 +377,9 @@ bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == s
 bool same_bits(const Vec3& a, const Vec3& b) {
   return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z());
 }
+// The size checks make a field added to these structs fail the build here until it is compared.
 bool same_bits(const ForceDeflectionState& a, const ForceDeflectionState& b) {
+  static_assert(sizeof(ForceDeflectionState) == 10 * sizeof(double));
   return same_bits(a.max_deflection, b.max_deflection) && same_bits(a.unload_deflection, b.unload_deflection) &&
          same_bits(a.unload_force, b.unload_force) && same_bits(a.reload_deflection, b.reload_deflection) &&
          same_bits(a.reload_force, b.reload_force) && same_bits(a.deflection, b.deflection) && a.branch == b.branch &&
@@ -385,6 +387,8 @@ bool same_bits(const ForceDeflectionState& a, const ForceDeflectionState& b) {
          same_bits(a.turn_force, b.turn_force);
 }
 bool same_bits(const BeltSectionState& a, const BeltSectionState& b) {
+  static_assert(sizeof(InertiaReelState) == 5 * sizeof(double) + sizeof(ForceDeflectionState));
+  static_assert(sizeof(BeltSectionState) == 7 * sizeof(double) + 2 * sizeof(ForceDeflectionState) + sizeof(InertiaReelState));
   const InertiaReelState &ra = a.reel, &rb = b.reel;
   return same_bits(a.contact, b.contact) && same_bits(a.contact_origin, b.contact_origin) &&
          same_bits(a.split, b.split) && same_bits(a.webbing[0], b.webbing[0]) && same_bits(a.webbing[1], b.webbing[1]) &&
@@ -396,6 +400,9 @@ bool same_bits(const BeltSectionState& a, const BeltSectionState& b) {
 }  // namespace
 
 bool same_restraint_state(const RestraintState& a, const RestraintState& b) {
+  static_assert(sizeof(SubmariningState) == 4 * sizeof(double));
+  static_assert(sizeof(RestraintState) == kBeltSectionCount * sizeof(BeltSectionState) + 13 * sizeof(double) +
+                                              sizeof(SubmariningState));
   for (int i = 0; i < kBeltSectionCount; ++i)
     if (!same_bits(a.sections[i], b.sections[i])) return false;
   const SubmariningState &sa = a.submarining, &sb = b.submarining;

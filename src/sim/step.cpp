@@ -4,8 +4,6 @@
 // the solve for the accelerations (joint resistance R, gravity P and the velocity terms B inside).
 #include "sim/step.hpp"
 
-#include <bit>
-#include <cstdint>
 #include <cstring>
 
 #include "contact/contact_forces.hpp"
@@ -230,50 +228,6 @@ void SimSystem::project(SimState& y) {
   y.head<kNq>() = q;
 }
 
-namespace {
-
-// Bitwise equality of the restraint state (a -0.0 for a 0.0 counts as a change): the fit's pass
-// is a function of this state alone, so equal states mean a fixed point, bit for bit. The size
-// checks make a field added to these structs fail here until it is compared too.
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-bool same_bits(const Vec3& a, const Vec3& b) {
-  return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z());
-}
-bool same_state(const ForceDeflectionState& a, const ForceDeflectionState& b) {
-  static_assert(sizeof(ForceDeflectionState) == 10 * sizeof(double));
-  return same_bits(a.max_deflection, b.max_deflection) && same_bits(a.unload_deflection, b.unload_deflection) &&
-         same_bits(a.unload_force, b.unload_force) && same_bits(a.reload_deflection, b.reload_deflection) &&
-         same_bits(a.reload_force, b.reload_force) && same_bits(a.deflection, b.deflection) && a.branch == b.branch &&
-         same_bits(a.curve_deflection, b.curve_deflection) && same_bits(a.curve_force, b.curve_force) &&
-         same_bits(a.turn_force, b.turn_force);
-}
-bool same_state(const BeltSectionState& a, const BeltSectionState& b) {
-  static_assert(sizeof(InertiaReelState) == 5 * sizeof(double) + sizeof(ForceDeflectionState));
-  static_assert(sizeof(BeltSectionState) == 7 * sizeof(double) + 2 * sizeof(ForceDeflectionState) + sizeof(InertiaReelState));
-  const InertiaReelState& ra = a.reel;
-  const InertiaReelState& rb = b.reel;
-  return same_bits(a.contact, b.contact) && same_bits(a.contact_origin, b.contact_origin) && same_bits(a.split, b.split) &&
-         same_state(a.webbing[0], b.webbing[0]) && same_state(a.webbing[1], b.webbing[1]) && ra.locked == rb.locked &&
-         same_bits(ra.lock_time, rb.lock_time) && same_bits(ra.payout, rb.payout) &&
-         same_bits(ra.payout_at_lock, rb.payout_at_lock) && same_bits(ra.last_rate, rb.last_rate) &&
-         same_state(ra.spool, rb.spool);
-}
-bool same_state(const RestraintState& a, const RestraintState& b) {
-  static_assert(sizeof(SubmariningState) == 4 * sizeof(double));
-  static_assert(sizeof(RestraintState) == kBeltSectionCount * sizeof(BeltSectionState) + 13 * sizeof(double) +
-                                              sizeof(SubmariningState));
-  for (std::size_t s = 0; s < a.sections.size(); ++s)
-    if (!same_state(a.sections[s], b.sections[s])) return false;
-  const SubmariningState& sa = a.submarining;
-  const SubmariningState& sb = b.submarining;
-  return same_bits(a.buckle_position, b.buckle_position) && a.buckle_on_pelvis == b.buckle_on_pelvis &&
-         same_bits(a.buckle_on_pelvis_at, b.buckle_on_pelvis_at) && same_bits(a.buckle_origin, b.buckle_origin) &&
-         same_bits(a.buckle_slide, b.buckle_slide) && sa.occurred == sb.occurred && same_bits(sa.time, sb.time) &&
-         same_bits(sa.margin_at_onset, sb.margin_at_onset) && same_bits(sa.max_margin, sb.max_margin);
-}
-
-}  // namespace
-
 BeltFit fit_belts(Model& m, SimData& d, BeltFitStop stop) {
   update_restraint_input(m, d);
   RestraintModel& r = m.restraint;
@@ -318,9 +272,9 @@ BeltFit fit_belts(Model& m, SimData& d, BeltFitStop stop) {
       commit_restraint_state(r, st, d.restraint_input, d.restraint_forces, 0.0, 1e-4);
       relax_restraint_positions(r, st, d.restraint_input, d.restraint_forces);
       ++out.relaxations;
-      if (stop == BeltFitStop::fixed_point && same_state(st, before)) break;
+      if (stop == BeltFitStop::fixed_point && same_restraint_state(st, before)) break;
     }
-    if (stop == BeltFitStop::fixed_point && same_state(st, pass_start)) {
+    if (stop == BeltFitStop::fixed_point && same_restraint_state(st, pass_start)) {
       out.fixed_point = true;
       break;
     }
