@@ -384,17 +384,7 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   d.surface_motion.assign(m.contact.surfaces.size(), RigidMotion{});
   d.seat = make_seat_coupling_data(m);
   place_seated(m.occupant, m.posture, d.occupant);
-  // The posture is placed in aircraft axes; turn it with the aircraft's t = 0 attitude (the
-  // aircraft origin is the inertial origin at t = 0), so a pitched aircraft (crash.standard
-  // test 1) starts with the occupant in its seat. (Skipped when level: same bits as before.)
-  if (m.crash.initial_attitude != Mat3::Identity()) {
-    const Quat att(m.crash.initial_attitude);
-    const Quat pel(d.occupant.q[3], d.occupant.q[4], d.occupant.q[5], d.occupant.q[6]);
-    const Quat turned = (att * pel).normalized();
-    d.occupant.q.head<3>() = m.crash.initial_attitude * d.occupant.q.head<3>().eval();
-    d.occupant.q.segment<4>(3) << turned.w(), turned.x(), turned.y(), turned.z();
-    compute_kinematics(m.occupant, d.occupant);
-  }
+  turn_with_initial_attitude(m, d.occupant);
   const IntegratorSettings settings = integrator_settings(m);
   json settle_json;
 

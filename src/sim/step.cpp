@@ -228,6 +228,16 @@ void SimSystem::project(SimState& y) {
   y.head<kNq>() = q;
 }
 
+void turn_with_initial_attitude(const Model& m, OccupantData& occ) {
+  if (m.crash.initial_attitude == Mat3::Identity()) return;  // level: the same bits as before
+  const Quat att(m.crash.initial_attitude);
+  const Quat pel(occ.q[3], occ.q[4], occ.q[5], occ.q[6]);
+  const Quat turned = (att * pel).normalized();
+  occ.q.head<3>() = m.crash.initial_attitude * occ.q.head<3>().eval();
+  occ.q.segment<4>(3) << turned.w(), turned.x(), turned.y(), turned.z();
+  compute_kinematics(m.occupant, occ);
+}
+
 BeltFit fit_belts(Model& m, SimData& d, BeltFitStop stop) {
   update_restraint_input(m, d);
   RestraintModel& r = m.restraint;

@@ -56,6 +56,10 @@ struct SimSystem {
 SimState pack_state(const OccupantData& occ);
 // Anchor positions and torso motions for the restraint module from the current kinematics.
 void update_restraint_input(const Model& m, SimData& d);
+// The posture is placed in aircraft axes; this turns it with the aircraft's t = 0 attitude (the
+// aircraft origin is the inertial origin at t = 0), so that in a pitched aircraft (crash.standard
+// test 1) the occupant starts in its seat. Nothing when level. Kinematics updated.
+void turn_with_initial_attitude(const Model& m, OccupantData& occupant);
 // The paper's initialisation: with the occupant settled, fit each belt section's free length to its
 // path (minus the preload's stretch, plus the slack) and start the belt state there.
 // kBeltFitPasses passes of a fit to the current paths and kBeltFitRelaxations relaxations of

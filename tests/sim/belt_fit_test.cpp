@@ -33,13 +33,7 @@ struct Settled {
     d.surface_motion.assign(m.contact.surfaces.size(), RigidMotion{});
     d.seat = make_seat_coupling_data(m);
     place_seated(m.occupant, m.posture, d.occupant);
-    if (m.crash.initial_attitude != Mat3::Identity()) {  // as run_simulation turns a pitched aircraft's
-      const Quat att(m.crash.initial_attitude);
-      const Quat pel(d.occupant.q[3], d.occupant.q[4], d.occupant.q[5], d.occupant.q[6]);
-      const Quat turned = (att * pel).normalized();
-      d.occupant.q.head<3>() = m.crash.initial_attitude * d.occupant.q.head<3>().eval();
-      d.occupant.q.segment<4>(3) << turned.w(), turned.x(), turned.y(), turned.z();
-    }
+    turn_with_initial_attitude(m, d.occupant);
     compute_kinematics(m.occupant, d.occupant);
     SimState y = pack_state(d.occupant);
     const SettleOutcome settled = settle_occupant(m, d, y, nullptr);
