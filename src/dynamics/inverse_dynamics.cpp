@@ -46,10 +46,14 @@ inline void forward_segment(const OccupantModel& model, OccupantData& d, [[maybe
 
   const SegmentProperties& sp = model.segments[i];
   const Vec6& v = d.body_velocity[i];
+  // Halves assigned, not `iv << ...`: the comma initializer writes through dynamic-size blocks,
+  // an out-of-line loop per half (~9M instructions a cami-sled run); the same products.
   Vec6 iv;
-  iv << sp.inertia.cwiseProduct(v.head<3>()), sp.mass * v.tail<3>();
+  iv.head<3>() = sp.inertia.cwiseProduct(v.head<3>());
+  iv.tail<3>() = sp.mass * v.tail<3>();
   Vec6 f;
-  f << sp.inertia.cwiseProduct(a.head<3>()), sp.mass * a.tail<3>();
+  f.head<3>() = sp.inertia.cwiseProduct(a.head<3>());
+  f.tail<3>() = sp.mass * a.tail<3>();
   f += spatial::cross_force(v, iv);
   // External wrench and weight, both given in world axes, moved into body axes (origin = CoM).
   const Mat3& rot = d.rotation[i];

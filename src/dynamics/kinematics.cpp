@@ -37,7 +37,9 @@ void segment_kinematics(const OccupantModel& model, OccupantData& d, int i) {
     s.block<3, 3>(0, 3).setIdentity();
     s.block<3, 3>(3, 3).setZero();
     // d/dt(R^T v_world) = R^T a_world - w x (R^T v_world).
-    d.velocity_bias[0] << Vec3::Zero(), -w.cross(u);
+    // (Halves assigned: a comma initializer writes through out-of-line dynamic-size blocks.)
+    d.velocity_bias[0].head<3>().setZero();
+    d.velocity_bias[0].tail<3>() = -w.cross(u);
   } else {
     const int p = L.parent;
     const JointGeometry& g = model.joints[i - 1];
