@@ -258,8 +258,9 @@ constexpr Pack4 kUnitColumn[3] = {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0
 //   out += ip;
 // (the double product as two lazy 3 x 3 products, product_column; the outer products entry by
 // entry (m r_i) r_j, r_i hp_j, hp_i r_j; shift times the identity's 1 and 0).
+// `base` is what out held (out itself, or the parent's own inertia for its first child).
 inline void add_shifted_inertia(const Mat3& e, const Mat3& ibar, const Vec3& r, const Vec3& hp,
-                                double m, double shift, Mat3& out) {
+                                double m, double shift, const Mat3& base, Mat3& out) {
   const Pack4 e0 = column_pack(e, 0), e1 = column_pack(e, 1), e2 = column_pack(e, 2);
   Pack4 t[3];  // e * ibar
   for (int c = 0; c < 3; ++c) t[c] = product_column(e0, e1, e2, ibar(0, c), ibar(1, c), ibar(2, c));
@@ -268,22 +269,46 @@ inline void add_shifted_inertia(const Mat3& e, const Mat3& ibar, const Vec3& r, 
     const Pack4 rirt = product_column(t[0], t[1], t[2], e(c, 0), e(c, 1), e(c, 2));
     const Pack4 shifted =
         ((broadcast(shift) * kUnitColumn[c] - mr * broadcast(r[c])) - rv * broadcast(hp[c])) - hv * broadcast(r[c]);
-    const Pack4 col = column_pack(out, c) + (rirt + shifted);
+    const Pack4 col = column_pack(base, c) + (rirt + shifted);
     out(0, c) = col[0];
     out(1, c) = col[1];
     out(2, c) = col[2];
   }
 }
 
+// Composite inertias start as each segment's own (origin at its CoM, principal axes: mass m, first
+// moment +0, inertia diag(I) with +0 off the diagonal). Not copied into the scratch up front: a
+// leaf's is read from the model, and a parent's is the base its first child (the highest index:
+// leaves first) adds to, so the scratch holds only sums.
+constexpr bool has_children(int i) {
+  for (int k = i + 1; k < kNumSegments; ++k)
+    if (kSegmentLayout[k].parent == i) return true;
+  return false;
+}
+constexpr bool is_first_child(int i) {
+  for (int k = i + 1; k < kNumSegments; ++k)
+    if (kSegmentLayout[k].parent == kSegmentLayout[i].parent) return false;
+  return true;
+}
+
 // Segment I of the leaves-to-root pass: its columns of A, then its composite body added to its
 // parent's: rotated into parent axes, then the origin shifted (parallel-axis theorem in the form
 // Ibar_A = Ibar' + m(|r|^2 1 - r r^T) + 2(r.h')1 - r h'^T - h' r^T).
 template <int I, bool kBothTriangles>
-inline void crba_step(OccupantData& d, MatV& h, PendingColumns& pending) {
+inline void crba_step(const OccupantModel& model, OccupantData& d, MatV& h, PendingColumns& pending) {
   constexpr SegmentLayout L = kSegmentLayout[I];
-  const double m = d.scratch_mass[I];
-  const Vec3 c1 = d.scratch_moment[I];
-  const Mat3 ibar = d.scratch_inertia[I];
+  double m;
+  Vec3 c1;
+  Mat3 ibar;
+  if constexpr (has_children(I)) {
+    m = d.scratch_mass[I];
+    c1 = d.scratch_moment[I];
+    ibar = d.scratch_inertia[I];
+  } else {
+    m = model.segments[I].mass;
+    c1.setZero();
+    ibar = model.segments[I].inertia.asDiagonal();
+  }
   if constexpr (L.nv == 3)
     crba_segment3<I, kBothTriangles>(d, h, m, c1, ibar, pending);
   else
@@ -302,28 +327,30 @@ inline void crba_step(OccupantData& d, MatV& h, PendingColumns& pending) {
     const double rr = (r[0] * r[0] + r[1] * r[1]) + r[2] * r[2];
     const double rh = (r[0] * hp[0] + r[1] * hp[1]) + r[2] * hp[2];
     const double shift = m * rr + 2.0 * rh;
-    add_shifted_inertia(e, ibar, r, hp, m, shift, d.scratch_inertia[p]);
-    d.scratch_mass[p] += m;
     Vec3& moment = d.scratch_moment[p];
-    for (int k = 0; k < 3; ++k) moment[k] += m * r[k] + hp[k];
+    if constexpr (is_first_child(I)) {
+      // The parent's own body plus this first contribution (0 + x, as the sums from zero: -0 -> +0).
+      const Mat3 own = model.segments[p].inertia.asDiagonal();
+      add_shifted_inertia(e, ibar, r, hp, m, shift, own, d.scratch_inertia[p]);
+      d.scratch_mass[p] = model.segments[p].mass + m;
+      for (int k = 0; k < 3; ++k) moment[k] = 0.0 + (m * r[k] + hp[k]);
+    } else {
+      add_shifted_inertia(e, ibar, r, hp, m, shift, d.scratch_inertia[p], d.scratch_inertia[p]);
+      d.scratch_mass[p] += m;
+      for (int k = 0; k < 3; ++k) moment[k] += m * r[k] + hp[k];
+    }
   }
 }
 
 template <bool kBothTriangles, int... J>
-inline void crba_all(OccupantData& d, MatV& h, std::integer_sequence<int, J...>) {
+inline void crba_all(const OccupantModel& model, OccupantData& d, MatV& h, std::integer_sequence<int, J...>) {
   PendingColumns pending;
-  (crba_step<kNumSegments - 1 - J, kBothTriangles>(d, h, pending), ...);  // leaves (highest index) first
+  (crba_step<kNumSegments - 1 - J, kBothTriangles>(model, d, h, pending), ...);  // leaves (highest index) first
 }
 
 template <bool kBothTriangles>
 void crba(const OccupantModel& model, OccupantData& d, MatV& h) {
-  // Composite inertias start as each segment's own: origin at its CoM, principal axes.
-  for (int i = 0; i < kNumSegments; ++i) {
-    d.scratch_mass[i] = model.segments[i].mass;
-    d.scratch_moment[i].setZero();
-    d.scratch_inertia[i] = model.segments[i].inertia.asDiagonal();
-  }
-  crba_all<kBothTriangles>(d, h, std::make_integer_sequence<int, kNumSegments>{});
+  crba_all<kBothTriangles>(model, d, h, std::make_integer_sequence<int, kNumSegments>{});
 }
 
 }  // namespace

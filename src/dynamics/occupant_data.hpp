@@ -71,6 +71,7 @@ struct OccupantData {
   // ---- scratch (CRBA / RNEA) -----------------------------------------------------------------
   std::array<Vec6, kNumSegments> scratch_acc{};
   std::array<Vec6, kNumSegments> scratch_force{};
+  // The composite body of each segment with children (CRBA; a leaf's is read from the model).
   std::array<Mat3, kNumSegments> scratch_inertia{};   // composite rotational inertia about origin
   std::array<Vec3, kNumSegments> scratch_moment{};    // composite first moment m c
   std::array<double, kNumSegments> scratch_mass{};
