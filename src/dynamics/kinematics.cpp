@@ -1,5 +1,6 @@
 #include "dynamics/kinematics.hpp"
 
+#include "dynamics/hinge_rotation.hpp"
 #include "dynamics/lanes4.hpp"
 #include "dynamics/spatial.hpp"
 #include "math/rotation.hpp"
@@ -53,7 +54,9 @@ void segment_kinematics(const OccupantModel& model, OccupantData& d, int i) {
       vj.head<3>() = w;
       vj.tail<3>() = g.in_child.cross(w);
     } else {
-      e = rotation_y(d.q[L.q_index]);
+      double sn, cs;
+      sine_cosine(d.q[L.q_index], sn, cs);
+      set_hinge_rotation(cs, sn, e);
       const Vec3 ey = Vec3::UnitY();
       s.col(0).head<3>() = ey;
       s.col(0).tail<3>() = g.in_child.cross(ey);
@@ -141,7 +144,7 @@ void limb_kinematics(const OccupantModel& model, OccupantData& d) {
   trunk.u = gather3(d.body_velocity, par, 3);
   const LimbMotion upper = limb_motion(d, sb, e, b, ip, jw, cross(b, jw), trunk);
 
-  // Hinges about y: E = [c 0 s; 0 1 0; -s 0 c] (rotation_y, stored lane by lane: a pack store
+  // Hinges about y: E = [c 0 s; 0 1 0; -s 0 c] (set_hinge_rotation, stored lane by lane: a pack store
   // of its zeros is a register vmovq that valgrind 3.19 cannot decode), S = [e_y; b x e_y].
   const Segments& sh = kLimbHinges;
   V3 bh, iph, jwh, juh;
@@ -150,9 +153,11 @@ void limb_kinematics(const OccupantModel& model, OccupantData& d) {
     const int i = sh[l];
     const SegmentLayout& L = kSegmentLayout[i];
     const JointGeometry& g = model.joints[i - 1];
-    const Mat3& e = d.joint_rotation[i] = rotation_y(d.q[L.q_index]);
-    cs[l] = e(0, 0);
-    sn[l] = e(0, 2);
+    double sl, cl;
+    sine_cosine(d.q[L.q_index], sl, cl);
+    set_hinge_rotation(cl, sl, d.joint_rotation[i]);
+    cs[l] = cl;
+    sn[l] = sl;
     Mat6& s = d.motion_subspace[i];
     const Vec3 ey = Vec3::UnitY();
     s.col(0).head<3>() = ey;
