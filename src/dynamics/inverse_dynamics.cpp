@@ -101,7 +101,12 @@ inline LimbPass forward_limbs(const OccupantModel& model, OccupantData& d, [[may
     for (int k = 0; k < kNvLimb; ++k) {
       Pack4 qdd;
       for (int l = 0; l < 4; ++l) qdd[l] = vdot[kSegmentLayout[seg[l]].v_index + k];
-      p.aw = p.aw + qdd * gather3(d.motion_subspace, seg, 6 * k);
+      // The angular rows of S are constant unit columns (ball: column k of 1, hinge: e_y; what
+      // compute_kinematics writes, exactly 1 and +0): multiplied as constants, not gathered.
+      const int unit = kNvLimb == 1 ? 1 : k;
+      V3 top;
+      for (int r = 0; r < 3; ++r) top.c[r] = qdd * pack4::broadcast(r == unit ? 1.0 : 0.0);
+      p.aw = p.aw + top;
       p.au = p.au + qdd * gather3(d.motion_subspace, seg, 6 * k + 3);
     }
   }
