@@ -1,5 +1,7 @@
 #include "dynamics/inverse_dynamics.hpp"
 
+#include <utility>
+
 #include "dynamics/lanes4.hpp"
 #include "dynamics/spatial.hpp"
 #include "dynamics/subspace_dot.hpp"
@@ -32,13 +34,15 @@ inline Vec3 transpose_times(const Mat3& r, const Vec3& x) {
 
 // Forward-pass step of segment i alone: a_i = iX_p a_p + S_i vdot_i + c_i;
 // f_i = I_i a_i + v_i x* I_i v_i - f_ext - f_g. kZeroVdot: vdot = 0 (the bias forces of forward
-// dynamics), so the S vdot terms, exact zeros, are left out.
-template <bool kZeroVdot>
+// dynamics), so the S vdot terms, exact zeros, are left out. The segment a compile-time constant
+// (the trunk's four, unrolled): its parent test, DOF count and loops are fixed.
+template <bool kZeroVdot, int I>
 inline void forward_segment(const OccupantModel& model, OccupantData& d, [[maybe_unused]] const VecV& vdot,
-                            const Vec3& gravity, int i) {
-  const SegmentLayout& L = kSegmentLayout[i];
+                            const Vec3& gravity) {
+  constexpr int i = I;
+  constexpr SegmentLayout L = kSegmentLayout[i];
   Vec6 a = d.velocity_bias[i];
-  if (L.parent >= 0)
+  if constexpr (L.parent >= 0)
     a += spatial::motion_to_child(d.joint_rotation[i], d.joint_offset[i], d.scratch_acc[L.parent]);
   if constexpr (!kZeroVdot)
     for (int k = 0; k < L.nv; ++k) a += d.motion_subspace[i].col(k) * vdot[L.v_index + k];
@@ -226,10 +230,27 @@ inline void limbs_newton_euler(const OccupantModel& model, OccupantData& d, cons
   }
 }
 
-inline void backward_segment(OccupantData& d, int i) {
-  const SegmentLayout& L = kSegmentLayout[i];
-  if (L.parent >= 0)
-    d.scratch_force[L.parent] += spatial::force_to_parent(d.joint_rotation[i], d.joint_offset[i], d.scratch_force[i]);
+template <int I>
+inline void backward_segment(OccupantData& d) {
+  constexpr SegmentLayout L = kSegmentLayout[I];
+  if constexpr (L.parent >= 0)
+    d.scratch_force[L.parent] += spatial::force_to_parent(d.joint_rotation[I], d.joint_offset[I], d.scratch_force[I]);
+}
+
+// The trunk's forward steps (ascending) and backward steps (descending), segment by segment.
+template <bool kZeroVdot, int... I>
+inline void trunk_forward(const OccupantModel& model, OccupantData& d, const VecV& vdot, const Vec3& gravity,
+                          std::integer_sequence<int, I...>) {
+  (forward_segment<kZeroVdot, I>(model, d, vdot, gravity), ...);
+}
+template <bool kTau, int I>
+inline void backward_step(OccupantData& d, [[maybe_unused]] VecV& tau) {
+  if constexpr (kTau) project_onto_subspace(kSegmentLayout[I], d.motion_subspace[I], d.scratch_force[I], tau);
+  backward_segment<I>(d);
+}
+template <bool kTau, int... J>
+inline void trunk_backward(OccupantData& d, VecV& tau, std::integer_sequence<int, J...>) {
+  (backward_step<kTau, static_cast<int>(sizeof...(J)) - 1 - J>(d, tau), ...);  // descending
 }
 
 // kTau: also the generalised forces tau_i = S_i^T f_i (the reactions need only the forces);
@@ -239,13 +260,11 @@ void newton_euler(const OccupantModel& model, OccupantData& d, const VecV& vdot,
                   [[maybe_unused]] VecV& tau) {
   // Forward pass: the trunk, then the limbs, and their backward pass (leaves first: the
   // descending loop's order for every parent's sum); then the trunk's.
-  for (int i = 0; i < lanes4::kTrunkSegments; ++i) forward_segment<kZeroVdot>(model, d, vdot, gravity, i);
+  constexpr auto trunk = std::make_integer_sequence<int, lanes4::kTrunkSegments>{};
+  trunk_forward<kZeroVdot>(model, d, vdot, gravity, trunk);
   constexpr bool kScratch = !kZeroVdot && kTau && !kOutputs;  // compute_inverse_dynamics
   limbs_newton_euler<kZeroVdot, kTau, kOutputs, kScratch>(model, d, vdot, gravity, tau);
-  for (int i = lanes4::kTrunkSegments - 1; i >= 0; --i) {
-    if constexpr (kTau) project_onto_subspace(kSegmentLayout[i], d.motion_subspace[i], d.scratch_force[i], tau);
-    backward_segment(d, i);
-  }
+  trunk_backward<kTau>(d, tau, trunk);
 }
 
 }  // namespace
