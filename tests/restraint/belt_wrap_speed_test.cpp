@@ -16,6 +16,7 @@
 
 #include <Eigen/Geometry>
 
+#include "../sanitizer_share.hpp"
 #include "restraint/belt_wrap.hpp"
 #include "restraint/belt_wrap_lanes.hpp"
 
@@ -160,7 +161,7 @@ TEST(BeltWrapSpeed, PairedWrapIsTheScalarWrapStrandByStrand) {
   std::mt19937_64 g(31);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int both_wrapped = 0, one_straight = 0;
-  for (int k = 0; k < 20000; ++k) {
+  for (long k = 0; k < test::sanitizer_share(20000); ++k) {
     const double spread = k % 4 == 0 ? 0.15 : k % 4 == 1 ? 0.3 : k % 4 == 2 ? 0.5 : 2.0;
     const RandomStrand a = random_strand(g, spread);
     RandomStrand b = random_strand(g, spread);
@@ -179,8 +180,8 @@ TEST(BeltWrapSpeed, PairedWrapIsTheScalarWrapStrandByStrand) {
     one_straight += pa.wrapped != pb.wrapped;
   }
   // Both branches of the pair (the two-lane pass and the fall-back) were exercised.
-  EXPECT_GT(both_wrapped, 2000);
-  EXPECT_GT(one_straight, 2000);
+  EXPECT_GT(both_wrapped, test::sanitizer_share(2000));
+  EXPECT_GT(one_straight, test::sanitizer_share(2000));
 }
 
 // wrap_belts (every section's wrap in one four-lane pass, each strand over its own ellipsoid and
@@ -192,7 +193,7 @@ TEST(BeltWrapSpeed, FourLaneWrapIsTheScalarWrapStrandByStrand) {
   std::mt19937_64 g(37);
   int wrapped = 0, straight = 0;
   const BeltPath none;
-  for (int k = 0; k < 20000; ++k) {
+  for (long k = 0; k < test::sanitizer_share(20000); ++k) {
     const double spread = k % 4 == 0 ? 0.15 : k % 4 == 1 ? 0.3 : k % 4 == 2 ? 0.5 : 2.0;
     std::array<RandomStrand, 4> st = {random_strand(g, spread), random_strand(g, spread), random_strand(g, spread),
                                       random_strand(g, spread)};
@@ -222,8 +223,8 @@ TEST(BeltWrapSpeed, FourLaneWrapIsTheScalarWrapStrandByStrand) {
     if (::testing::Test::HasFailure()) break;
   }
   // Both the four-lane pass and the scalar redo of straight strands were exercised.
-  EXPECT_GT(wrapped, 5000);
-  EXPECT_GT(straight, 5000);
+  EXPECT_GT(wrapped, test::sanitizer_share(5000));
+  EXPECT_GT(straight, test::sanitizer_share(5000));
 }
 
 // belt_application4 (wrap_belts' application parameter, its branches as selects) against
@@ -292,7 +293,7 @@ TEST(BeltWrapSpeed, AlgebraicPointsMatchTheirParametersAndTheArcLength) {
   // (a 2 pi branch slip in a psi would show here as a whole turn of arc).
   std::mt19937_64 g(5);
   int wrapped = 0;
-  for (int k = 0; k < 2000; ++k) {
+  for (long k = 0; k < test::sanitizer_share(2000); ++k) {
     const RandomStrand s = random_strand(g, k % 2 == 0 ? 0.7 : 0.3);
     const BeltPath path = wrap_belt(s.e, s.body, s.p, s.q, s.c);
     if (!path.wrapped) continue;
@@ -325,7 +326,7 @@ TEST(BeltWrapSpeed, AlgebraicPointsMatchTheirParametersAndTheArcLength) {
     // here): within ~1.2e-7 of these whole path lengths.
     EXPECT_NEAR(path.length, path.straight_p + arc + path.straight_q, 3e-7 * path.length) << k;
   }
-  EXPECT_GT(wrapped, 500);
+  EXPECT_GT(wrapped, test::sanitizer_share(500));
 }
 
 TEST(BeltWrapSpeed, ApplicationPointWithoutAtan2IsTheClampedParametersPoint) {
