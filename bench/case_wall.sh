@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Whole-case wall time (issue 8: cami-sled end to end in <= 50 ms on one core): runs
+# `seatsim run CASE --quiet -o DIR` N times pinned to one core (taskset), each run the whole
+# process (start-up, parse, settle, crash, every output file written), and prints the minimum,
+# quartiles and maximum of the elapsed wall times. With a second binary the runs alternate
+# (A B A B ...), so both see the same states of a shared machine, and the ratio of the medians is
+# printed: compare builds only that way on a noisy machine. A wall-clock measurement, so it is a
+# script, not a timed test.
+#   bash bench/case_wall.sh [-n N] [-c CASE] BIN [BIN2]
+# (defaults: N = 30, CASE = cases/cami-sled.yaml, BIN = build/seatsim)
+set -euo pipefail
+n=30
+case_file=cases/cami-sled.yaml
+while getopts "n:c:" opt; do
+  case $opt in
+    n) n=$OPTARG ;;
+    c) case_file=$OPTARG ;;
+    *) echo "usage: $0 [-n N] [-c CASE] BIN [BIN2]" >&2; exit 2 ;;
+  esac
+done
+shift $((OPTIND - 1))
+bins=("${1:-build/seatsim}")
+[[ $# -ge 2 ]] && bins+=("$2")
+for b in "${bins[@]}"; do [[ -x $b ]] || { echo "$0: $b: not an executable" >&2; exit 2; }; done
+pin=()
+command -v taskset > /dev/null && pin=(taskset -c 0)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# Elapsed milliseconds of one run of binary $1 ($EPOCHREALTIME, in microseconds without its
+# point: no clock process of its own).
+run_ms() {
+  local t0 t1
+  t0=${EPOCHREALTIME/./}
+  "${pin[@]}" "$1" run "$case_file" --quiet -o "$work/out" > /dev/null || { echo "$0: $1 failed" >&2; exit 1; }
+  t1=${EPOCHREALTIME/./}
+  awk -v us=$((t1 - t0)) 'BEGIN { printf "%.3f\n", us / 1000 }'
+}
+
+# min, quartiles and max of the numbers on stdin (ms).
+stats() {
+  sort -g | awk '{v[NR] = $1} END {
+    printf "min %.1f  q1 %.1f  median %.1f  q3 %.1f  max %.1f ms", v[1], v[int((NR + 3) / 4)], \
+      (NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2), v[int((3 * NR + 3) / 4)], v[NR] }'
+}
+
+echo "case $case_file, $n runs per binary${pin:+ on core 0}, load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
+for b in "${bins[@]}"; do run_ms "$b" > /dev/null; done  # warm the page cache
+declare -a times
+for ((i = 0; i < n; ++i)); do
+  for k in "${!bins[@]}"; do times[k]+="$(run_ms "${bins[k]}")"$'\n'; done
+done
+declare -a medians
+for k in "${!bins[@]}"; do
+  printf '%-40s %s\n' "${bins[k]}" "$(printf '%s' "${times[k]}" | stats)"
+  medians[k]=$(printf '%s' "${times[k]}" | sort -g | awk '{v[NR] = $1} END {print (NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2)}')
+done
+if [[ ${#bins[@]} -eq 2 ]]; then
+  awk -v a="${medians[0]}" -v b="${medians[1]}" -v na="${bins[0]}" -v nb="${bins[1]}" \
+    'BEGIN { printf "median ratio %s / %s: %.3f\n", nb, na, b / a }'
+fi
