@@ -470,6 +470,37 @@ Field seat_structure_section() {
                       text("A4", std::nullopt, "Node carrying A4."),
                   }),
           text("output_nodes", "", "Nodes whose deflections are written (channels seat_<node>_dx_m ...)."),
+          section("floor_deformation",
+                  "14 CFR xx.562 test 2 floor-deformation preload (25.562(b)(3)): the floor rails or fittings "
+                  "misaligned by at least 10 deg vertically (pitch), one of them rolled 10 deg. Applied event to event "
+                  "to the unloaded seat before settling (plastic hinges may form) and held through the run; "
+                  "deflections and floor reactions include it. Either rail may be absent (docs/seat.md).",
+                  {
+                      section("pitch", "The rail whose fittings turn about the aircraft y axis (out of parallel vertically).",
+                              {
+                                  text("supports", std::nullopt,
+                                       "Support nodes of that rail; they turn through the first listed one (the pivot)."),
+                                  bounded(quantity("angle", dim::kAngle, "10 deg",
+                                                   "Right-hand about +y: positive turns fittings forward of the pivot "
+                                                   "down. The regulation: at least 10 deg, the critical sense."),
+                                          -1.5707963267948966, 1.5707963267948966),
+                              }),
+                      section("roll", "The rail whose fittings turn about the aircraft x axis through the first listed "
+                                      "support (its own line: only held rotations and off-line supports move).",
+                              {
+                                  text("supports", std::nullopt,
+                                       "Support nodes of that rail; they turn through the first listed one (the pivot)."),
+                                  bounded(quantity("angle", dim::kAngle, "10 deg",
+                                                   "Right-hand about +x (forward): positive turns the fittings' tops "
+                                                   "to the right (-y). The regulation: 10 deg."),
+                                          -1.5707963267948966, 1.5707963267948966),
+                              }),
+                      choice("translations", {"linearized", "exact"}, "linearized",
+                             "Prescribed translations of the turned fittings: linearized theta x r (the rigid motion of "
+                             "the small-displacement analysis: turning supports alone strains nothing) or exact "
+                             "(R - I) r (the fittings' true positions; the linear analysis reads the second-order part "
+                             "(1 - cos theta) r, 1.5 % at 10 deg, as strain)."),
+                  }),
           section("coupling", "How often the seat is analysed (paper, Solution Procedure).",
                   {
                       choice("mode", {"load_increments", "every_step"}, "load_increments",

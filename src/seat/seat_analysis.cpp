@@ -117,6 +117,43 @@ void expand_to_full(const SeatModel& m, const Eigen::VectorXd& free, Eigen::Vect
   }
 }
 
+// The full-DOF motion of a prescribed support increment alone: the terms of every DOF on held
+// (supported) primaries, valued from `dc` (6 nodes; a supported primary is a held DOF of its
+// own, non-slave node), free primaries zero.
+void expand_prescribed(const SeatModel& m, const Eigen::VectorXd& dc, Eigen::VectorXd& full) {
+  for (int j = 0; j < m.dof_count; ++j) {
+    double u = 0.0;
+    for (const DofTerm& t : dof_terms_of(m, j))
+      if (t.primary >= 0 && m.free_of_primary[t.primary] < 0)
+        u += t.coef * dc(6 * m.primary_node[t.primary] + m.primary_component[t.primary]);
+    full(j) = u;
+  }
+}
+
+// load_free −= K_fc du_c: the free DOFs' share of the tangent's forces under the prescribed
+// increment alone (w.uc_full, from expand_prescribed), through the same DOF map as the loads.
+void subtract_prescribed_load(const SeatModel& m, SeatState& s) {
+  auto& w = s.work;
+  const auto& d = m.description;
+  w.fc_full.setZero();
+  for (std::size_t e = 0; e < d.beams.size(); ++e) {
+    const Vector12 dl = beam_local_displacement(m, static_cast<int>(e), w.uc_full);
+    const Vector12 fg = m.beams[e].transform.transpose() * (w.beam_tangent[e] * dl);
+    w.fc_full.segment<6>(6 * d.beams[e].node1) += fg.head<6>();
+    w.fc_full.segment<6>(6 * d.beams[e].node2) += fg.tail<6>();
+  }
+  for (std::size_t e = 0; e < d.membranes.size(); ++e) {
+    const MembraneElement& me = d.membranes[e];
+    const int nodes[3] = {me.node1, me.node2, me.node3};
+    Vector9 u;
+    for (int a = 0; a < 3; ++a) u.segment<3>(3 * a) = w.uc_full.segment<3>(6 * nodes[a]);
+    const Vector9 f = m.membrane_stiffness[e] * u;
+    for (int a = 0; a < 3; ++a) w.fc_full.segment<3>(6 * nodes[a]) += f.segment<3>(3 * a);
+  }
+  reduce_to_free(m, w.fc_full, w.tmp_free);
+  w.load_free -= w.tmp_free;
+}
+
 // x <- A⁻¹ x with A = Pᵀ L D Lᵀ P from Eigen's LDLT, in place and without temporaries (the
 // steps of LDLT::solve; pivots were checked to be non-zero before).
 void ldlt_solve_in_place(const Eigen::LDLT<Eigen::MatrixXd>& f, Eigen::VectorXd& x) {
@@ -132,9 +169,10 @@ void push_event(SeatState& s, const HingeEvent& ev) {
   else ++s.events_dropped;
 }
 
-// Assemble the tangent on the free DOFs and the reduced load increment. Returns false on a
-// mechanism detected at node level (a null nodal block that the load increment acts on).
-bool assemble_tangent(const SeatModel& m, SeatState& s) {
+// Assemble the tangent on the free DOFs and the reduced load increment (with a prescribed
+// support increment: less K_fc du_c). Returns false on a mechanism detected at node level (a null
+// nodal block that the load increment acts on).
+bool assemble_tangent(const SeatModel& m, SeatState& s, bool prescribed = false) {
   auto& w = s.work;
   const auto& d = m.description;
   w.k_free = m.membrane_free_stiffness;  // constant part
@@ -158,6 +196,7 @@ bool assemble_tangent(const SeatModel& m, SeatState& s) {
     scatter_matrix<12>(m, kg, dofs, w.k_free);
   }
   reduce_to_free(m, w.dp_full, w.load_free);
+  if (prescribed) subtract_prescribed_load(m, s);
   // Nodal null blocks. Every element matrix is positive semidefinite, so a null vector v of the
   // 3 x 3 block of one node's translations (or rotations) is a zero-energy mode of that node
   // alone: e.g. a node whose every element end has hinged, or a membrane-only (interior pan) node's rotation.
@@ -220,9 +259,10 @@ bool solve_increment(const SeatModel& m, SeatState& s) {
 }
 
 // Solve for the increment with the tangent factored earlier (no hinge has changed since).
-void solve_with_current_factor(const SeatModel& m, SeatState& s) {
+void solve_with_current_factor(const SeatModel& m, SeatState& s, bool prescribed = false) {
   auto& w = s.work;
   reduce_to_free(m, w.dp_full, w.load_free);
+  if (prescribed) subtract_prescribed_load(m, s);
   w.du_free = w.scale.cwiseProduct(w.load_free);
   ldlt_solve_in_place(w.ldlt, w.du_free);
   w.du_free = w.du_free.cwiseProduct(w.scale);
@@ -255,6 +295,7 @@ SeatState make_seat_state(const SeatModel& m, int event_capacity) {
   const std::size_t nb = m.description.beams.size();
   s.applied_load = Eigen::VectorXd::Zero(m.dof_count);
   s.displacement = Eigen::VectorXd::Zero(m.dof_count);
+  s.support_displacement = Eigen::VectorXd::Zero(m.dof_count);
   s.beam_end_forces.assign(nb, Vector12::Zero());
   s.hinges.assign(nb, {});
   s.events.reserve(static_cast<std::size_t>(std::max(event_capacity, 0)));
@@ -266,6 +307,9 @@ SeatState make_seat_state(const SeatModel& m, int event_capacity) {
   w.du_full = Eigen::VectorXd::Zero(m.dof_count);
   w.dp_full = Eigen::VectorXd::Zero(m.dof_count);
   w.work_full = Eigen::VectorXd::Zero(m.dof_count);
+  w.dc_full = Eigen::VectorXd::Zero(m.dof_count);
+  w.uc_full = Eigen::VectorXd::Zero(m.dof_count);
+  w.fc_full = Eigen::VectorXd::Zero(m.dof_count);
   w.ldlt = Eigen::LDLT<Eigen::MatrixXd>(m.free_count);
   w.beam_tangent.assign(nb, Matrix12::Zero());
   w.beam_mu.assign(nb, Eigen::Matrix<double, 2, 12>::Zero());
@@ -284,7 +328,10 @@ SeatState make_seat_state(const SeatModel& m, int event_capacity) {
   return s;
 }
 
-SeatUpdateStatus advance_seat_state(const SeatModel& m, SeatState& s, const Eigen::VectorXd& target, LoadPath path) {
+namespace {
+
+SeatUpdateStatus advance(const SeatModel& m, SeatState& s, const Eigen::VectorXd& target,
+                         const Eigen::VectorXd* target_support, LoadPath path) {
   if (s.collapsed) return SeatUpdateStatus::Collapsed;
   auto& w = s.work;
   const auto& d = m.description;
@@ -296,17 +343,30 @@ SeatUpdateStatus advance_seat_state(const SeatModel& m, SeatState& s, const Eige
 
   for (int iter = 0; iter < max_events; ++iter) {
     w.dp_full = target - s.applied_load;
-    if (w.dp_full.cwiseAbs().maxCoeff() == 0.0) { s.parameter = path.end; return SeatUpdateStatus::Reached; }
+    // A prescribed support increment left (floor deformation): its motion of every DOF.
+    bool moving = false;
+    if (target_support) {
+      for (const Support& sup : d.supports)
+        for (int k = 0; k < 6; ++k) {
+          const int j = 6 * sup.node + k;
+          w.dc_full(j) = sup.fixed[static_cast<std::size_t>(k)] ? (*target_support)(j) - s.support_displacement(j) : 0.0;
+          moving = moving || w.dc_full(j) != 0.0;
+        }
+      if (moving) expand_prescribed(m, w.dc_full, w.uc_full);
+    }
+    if (w.dp_full.cwiseAbs().maxCoeff() == 0.0 && !moving) { s.parameter = path.end; return SeatUpdateStatus::Reached; }
     bool stable = true;
     if (w.tangent_current) {
-      solve_with_current_factor(m, s);
+      solve_with_current_factor(m, s, moving);
     } else {
-      stable = assemble_tangent(m, s) && solve_increment(m, s);
+      stable = assemble_tangent(m, s, moving) && solve_increment(m, s);
       // Only the all-elastic tangent is kept: a plastic hinge's flow follows its end forces, so
       // with hinges the tangent is rebuilt at every call, as before.
       w.tangent_current = stable && s.plastic_hinge_count == 0;
     }
-    if (stable && w.elastic_ldlt.rows() == m.free_count && m.free_count > 0) {
+    if (stable && moving) w.du_full += w.uc_full;  // the total increment includes the prescribed motion
+    // (A prescribed motion that loads no free DOF, e.g. a rigid fitting's own, leaves nothing to test.)
+    if (stable && w.elastic_ldlt.rows() == m.free_count && m.free_count > 0 && (!moving || w.load_free.squaredNorm() > 0.0)) {
       const double flex = w.load_free.dot(w.du_free);
       w.tmp_free = w.elastic_scale.cwiseProduct(w.load_free);
       ldlt_solve_in_place(w.elastic_ldlt, w.tmp_free);
@@ -375,10 +435,15 @@ SeatUpdateStatus advance_seat_state(const SeatModel& m, SeatState& s, const Eige
     }
     if (lambda >= 1.0) {
       s.applied_load = target;
+      if (moving)
+        for (const Support& sup : d.supports)
+          for (int k = 0; k < 6; ++k)
+            if (sup.fixed[static_cast<std::size_t>(k)]) s.support_displacement(6 * sup.node + k) = (*target_support)(6 * sup.node + k);
       s.parameter = path.end;
       return SeatUpdateStatus::Reached;
     }
     s.applied_load += lambda * w.dp_full;
+    if (moving) s.support_displacement += lambda * w.dc_full;
     done += lambda * (1.0 - done);
     s.parameter = parameter_at(done);
     // Insert every hinge that reaches the surface at this load (within round-off).
@@ -399,9 +464,21 @@ SeatUpdateStatus advance_seat_state(const SeatModel& m, SeatState& s, const Eige
   return SeatUpdateStatus::EventLimit;
 }
 
+}  // namespace
+
+SeatUpdateStatus advance_seat_state(const SeatModel& m, SeatState& s, const Eigen::VectorXd& target, LoadPath path) {
+  return advance(m, s, target, nullptr, path);
+}
+
+SeatUpdateStatus advance_seat_state(const SeatModel& m, SeatState& s, const Eigen::VectorXd& target,
+                                    const Eigen::VectorXd& target_support, LoadPath path) {
+  return advance(m, s, target, &target_support, path);
+}
+
 void copy_seat_history(const SeatState& from, SeatState& to) {
   to.applied_load = from.applied_load;  // same sizes: Eigen and std::vector reuse their storage
   to.displacement = from.displacement;
+  to.support_displacement = from.support_displacement;
   to.beam_end_forces = from.beam_end_forces;
   to.hinges = from.hinges;
   to.parameter = from.parameter;

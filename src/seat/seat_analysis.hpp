@@ -55,6 +55,9 @@ struct SeatState {
   // --- filled by advance_seat_state ---
   Eigen::VectorXd applied_load;   // (6 nodes) current applied nodal forces N / moments N m, global
   Eigen::VectorXd displacement;   // (6 nodes) translations m / rotations rad, global
+  // (6 nodes) prescribed displacement of held support DOFs (floor deformation,
+  // floor_deformation.hpp), zero elsewhere; `displacement` includes it.
+  Eigen::VectorXd support_displacement;
   std::vector<Vector12> beam_end_forces;        // per beam: local forces on the element at its ends, N / N m
   std::vector<std::array<HingeState, 2>> hinges;  // per beam end
   double parameter = 0.0;         // load-path parameter of the current equilibrium
@@ -70,6 +73,7 @@ struct SeatState {
   struct Workspace {
     Eigen::MatrixXd k_free;          // tangent stiffness on the free DOFs (Jacobi-scaled before factoring)
     Eigen::VectorXd load_free, du_free, scale, du_full, dp_full, work_full;
+    Eigen::VectorXd dc_full, uc_full, fc_full;   // prescribed support increment, its expansion and its forces
     Eigen::LDLT<Eigen::MatrixXd> ldlt;
     Eigen::LDLT<Eigen::MatrixXd> elastic_ldlt;   // factor of the virgin (all-elastic) tangent
     Eigen::VectorXd elastic_scale, tmp_free;
@@ -98,6 +102,13 @@ SeatState make_seat_state(const SeatModel& model, int event_capacity = 512);
 // not verified with an allocation counter.
 SeatUpdateStatus advance_seat_state(const SeatModel& model, SeatState& state, const Eigen::VectorXd& target_load,
                                     LoadPath path = {});
+// The same with prescribed support displacements on the load path: the held DOFs of the supports
+// go linearly from state.support_displacement to `target_support` (6 nodes; only held support
+// DOFs are read) together with the load. Each step solves the reduced free-DOF system
+// K_ff du_f = dp_f − K_fc du_c; element end forces and floor reactions follow from the total
+// displacements, the prescribed ones included. Free DOFs are never prescribed.
+SeatUpdateStatus advance_seat_state(const SeatModel& model, SeatState& state, const Eigen::VectorXd& target_load,
+                                    const Eigen::VectorXd& target_support, LoadPath path);
 
 // Copies the history of `from` (loads, displacements, end forces, hinges, work, events, collapse)
 // into `to`, a state of the same model, without reallocating; `to`'s workspace is kept (its

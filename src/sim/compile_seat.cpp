@@ -3,6 +3,7 @@
 // planes and anchors, and the absorber between the stroking seat and its structure.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -83,6 +84,59 @@ RigidFit make_fit(const SeatModel& fe, std::vector<int> nodes) {
   a += 1e-9 * (a.trace() + 1e-12) * Mat3::Identity();
   f.inverse = a.inverse();
   return f;
+}
+
+// seat.structure.floor_deformation: the test-2 preload (floor_deformation.hpp). Listed nodes
+// must be supports, and each support moves with one rail at most.
+void compile_floor_deformation(const Case& c, const NameIndex& nodes, Model& m) {
+  const std::string base = "seat.structure.floor_deformation";
+  SeatStructureModel& ss = m.seat_structure;
+  const SeatModel& fe = *ss.fe;
+  FloorDeformationModel& fd = ss.floor_deformation;
+  const char* kRails[2] = {"pitch", "roll"};
+  const Vec3 kAxes[2] = {Vec3::UnitY(), Vec3::UnitX()};
+  std::vector<std::string> owner(fe.description.nodes.size());
+  for (std::size_t r = 0; r < 2; ++r) {
+    const std::string p = base + "." + kRails[r];
+    if (!c.present(p + ".supports")) {
+      if (c.node(p + ".angle").given) c.fail(p + ".angle", fmt::format("is given without {}.supports", kRails[r]));
+      continue;
+    }
+    FloorRotation& rot = fd.rails[r];
+    rot.supports = nodes.list(p + ".supports");
+    if (rot.supports.empty()) c.fail(p + ".supports", "needs at least one support node (the first is the pivot)");
+    for (int n : rot.supports) {
+      const std::string& name = fe.description.nodes[static_cast<std::size_t>(n)].name;
+      if (fe.support_of_node[static_cast<std::size_t>(n)] < 0)
+        c.fail(p + ".supports", fmt::format("node '{}' is not a support (expected nodes of seat.structure.supports)", name));
+      std::string& o = owner[static_cast<std::size_t>(n)];
+      if (!o.empty())
+        c.fail(p + ".supports", fmt::format("support '{}' is already listed under {}.supports (a fitting is on one rail)", name, o));
+      o = kRails[r];
+    }
+    rot.axis = kAxes[r];
+    rot.angle = c.number(p + ".angle");
+    fd.present = true;
+  }
+  if (!fd.present) c.fail(base, "needs pitch.supports or roll.supports");
+  fd.translation = c.text(base + ".translations") == "exact" ? FloorTranslation::exact : FloorTranslation::linearized;
+  fd.support_displacement = compute_floor_deformation(fe, fd.rails, fd.translation);
+  fd.rigid = fit_support_motion(fe, fd.support_displacement);
+  std::string applied;
+  for (std::size_t r = 0; r < 2; ++r)
+    if (!fd.rails[r].supports.empty())
+      applied += fmt::format("{}{} {:.6g} deg", applied.empty() ? "" : ", ", kRails[r], fd.rails[r].angle * 180.0 / kPi);
+  m.assumptions.push_back(
+      {base, applied,
+       fmt::format("14 CFR xx.562 test-2 floor deformation: each rail's listed fittings turn rigidly about the aircraft axis "
+                   "(pitch y, roll x) through the first listed support; the held DOFs of those supports are prescribed "
+                   "(translations {}, rotations the small-rotation vector angle x axis; free DOFs not prescribed), "
+                   "applied event to event to the unloaded seat before settling and held through the run; deflections "
+                   "and floor reactions include it; the small-displacement collapse rule measures deflections from the "
+                   "supports' least-squares rigid motion under it",
+                   fd.translation == FloorTranslation::exact ? "the exact rotation (R - I) r"
+                                                             : "the linearized rotation theta x r, as every rigid motion of the "
+                                                               "small-displacement analysis")});
 }
 
 void compile_structure(const Case& c, Model& m) {
@@ -179,6 +233,7 @@ void compile_structure(const Case& c, Model& m) {
     if (c.present(p)) ss.anchor_node[static_cast<std::size_t>(a)] = nodes(p, c.text(p));
   }
   ss.output_nodes = nodes.list(base + ".output_nodes");
+  if (c.node(base + ".floor_deformation").given) compile_floor_deformation(c, nodes, m);
   ss.mode = c.text(base + ".coupling.mode") == "every_step" ? SeatCouplingMode::every_step : SeatCouplingMode::load_increments;
   ss.load_increment = c.number(base + ".coupling.load_increment");
   ss.yielded_increment = c.number(base + ".coupling.yielded_increment");
@@ -255,6 +310,9 @@ void compile_seat_structure(const Case& c, Model& m) {
         c.fail(std::string("seat.structure.") + key, "is given but seat.type is rigid (use seat.type: finite_element)");
     if (c.present("seat.energy_absorber.node"))
       c.fail("seat.energy_absorber.node", "applies to a finite_element seat only");
+    if (c.node("seat.structure.floor_deformation").given)
+      c.fail("seat.structure.floor_deformation",
+             "applies to a finite_element seat only (the preload deforms the seat structure; seat.type is rigid)");
   }
   for (int a = 0; a < kBeltSectionCount; ++a) {
     const bool on_seat = m.seat_structure.anchor_node[static_cast<std::size_t>(a)] >= 0 ||

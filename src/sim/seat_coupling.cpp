@@ -216,6 +216,40 @@ void reevaluate_occupant_loads(const Model& m, SimData& d, double t) {
   }
 }
 
+// Largest deflection for the small-displacement rule: from the undeformed geometry, or with a
+// floor-deformation preload from the supports' rigid motion under it.
+double largest_deflection(const SeatStructureModel& ss, const SeatState& st) {
+  if (ss.floor_deformation.present) return largest_deflection_from(*ss.fe, st, ss.floor_deformation.rigid);
+  double largest = 0.0;
+  for (Eigen::Index j = 0; j < st.displacement.size(); j += 6) largest = std::max(largest, st.displacement.segment<3>(j).norm());
+  return largest;
+}
+
+// The test-2 floor-deformation preload: the seat, unloaded, taken event to event to the full
+// prescribed support displacements; a mechanism or a deflection beyond the small-displacement
+// range on the way is collapse before the dynamic test.
+void apply_preload(const Model& m, SeatCouplingData& sd) {
+  const SeatStructureModel& ss = m.seat_structure;
+  const FloorDeformationModel& fd = ss.floor_deformation;
+  FloorPreloadResult& p = sd.preload;
+  SeatState& st = *sd.fe;
+  p.status = apply_floor_deformation(*ss.fe, st, fd.support_displacement);
+  p.events = st.events.size();
+  for (const HingeEvent& e : st.events) p.hinges_formed += e.kind == HingeEventKind::Formed;
+  p.plastic_hinges = st.plastic_hinge_count;
+  p.plastic_work = st.plastic_work;
+  p.largest_deflection = largest_deflection_from(*ss.fe, st, SupportRigidMotion{}, &p.largest_node);
+  p.largest_from_rigid = largest_deflection_from(*ss.fe, st, fd.rigid, &p.largest_from_rigid_node);
+  if (p.status == SeatUpdateStatus::EventLimit) ++sd.event_limit_hits;
+  p.out_of_range = p.status != SeatUpdateStatus::Collapsed && p.largest_from_rigid > ss.deflection_limit;
+  p.collapsed = p.status == SeatUpdateStatus::Collapsed || p.out_of_range;
+  if (p.collapsed) {
+    sd.collapsed = true;
+    sd.collapse_time = 0.0;  // before the dynamic test
+    sd.deflection_out_of_range = p.out_of_range;
+  }
+}
+
 }  // namespace
 
 SeatCouplingData make_seat_coupling_data(const Model& m) {
@@ -229,10 +263,19 @@ SeatCouplingData make_seat_coupling_data(const Model& m) {
     sd.trial = make_seat_state(*ss.fe);
     sd.best = make_seat_state(*ss.fe);
     sd.load = make_seat_load_vector(*ss.fe);
+    const FloorDeformationModel& fd = ss.floor_deformation;
+    if (fd.present) apply_preload(m, sd);
     sd.reactions = compute_floor_reactions(*ss.fe, *sd.fe);
     sd.peak_reaction_force.assign(sd.reactions.size(), 0.0);
     sd.peak_reaction_moment.assign(sd.reactions.size(), 0.0);
-    update_plane_motion(m, sd);
+    if (fd.present) {
+      sd.preload.reactions = sd.reactions;
+      for (std::size_t k = 0; k < sd.reactions.size(); ++k) {
+        sd.peak_reaction_force[k] = sd.reactions[k].force.norm();
+        sd.peak_reaction_moment[k] = sd.reactions[k].moment.norm();
+      }
+    }
+    if (!sd.preload.out_of_range) update_plane_motion(m, sd);
   }
   return sd;
 }
@@ -402,10 +445,8 @@ void accept_seat(const Model& m, SimData& d, double t) {
   // Small-displacement analysis: a translation beyond a tenth of the seat's size means the frame
   // has become a mechanism the linear analysis cannot follow. Treated as collapse; the occupant
   // keeps seeing the last deflection within range.
-  double largest = 0.0;
-  for (Eigen::Index j = 0; j < sd.fe->displacement.size(); j += 6)
-    largest = std::max(largest, sd.fe->displacement.segment<3>(j).norm());
-  if (largest > ss.deflection_limit) {
+  // With a floor-deformation preload, measured from the rigid motion of the supports under it.
+  if (largest_deflection(ss, *sd.fe) > ss.deflection_limit) {
     sd.collapsed = true;
     sd.collapse_time = t;
     sd.deflection_out_of_range = true;

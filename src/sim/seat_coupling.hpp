@@ -29,6 +29,7 @@
 #include "math/types.hpp"
 #include "restraint/restraint_system.hpp"
 #include "seat/energy_absorber.hpp"
+#include "seat/floor_deformation.hpp"
 #include "seat/seat_analysis.hpp"
 #include "seat/seat_model.hpp"
 
@@ -66,6 +67,18 @@ struct AbsorberCoupling {
   int node = -1;                     // FE seat: structure node the absorber and guides bear on
 };
 
+// The test-2 floor-deformation preload (seat.structure.floor_deformation; floor_deformation.hpp):
+// [0] the pitched rail's supports (about y), [1] the rolled rail's (about x); either may be empty.
+struct FloorDeformationModel {
+  bool present = false;
+  std::array<FloorRotation, 2> rails;
+  FloorTranslation translation = FloorTranslation::linearized;
+  Eigen::VectorXd support_displacement;  // (6 nodes) the full prescribed values
+  // The supports' best-fit rigid motion under it: deflections are measured from it for the
+  // small-displacement collapse rule (a preload that mostly tilts the seat is not collapse).
+  SupportRigidMotion rigid;
+};
+
 struct SeatStructureModel {
   bool finite_element = false;
   std::optional<SeatModel> fe;
@@ -81,6 +94,23 @@ struct SeatStructureModel {
   int max_iterations = 30;
   double interface_length = 1.0;  // m, the seat's largest node distance: weights plane rotations
   AbsorberCoupling absorber;
+  FloorDeformationModel floor_deformation;
+};
+
+// What the preload did (make_seat_coupling_data), for summary.json seat.floor_deformation.
+struct FloorPreloadResult {
+  SeatUpdateStatus status = SeatUpdateStatus::Reached;
+  std::size_t events = 0;             // the first `events` hinge events of the seat state are the preload's
+  int hinges_formed = 0;
+  int plastic_hinges = 0;             // plastic at its end
+  double plastic_work = 0.0;          // J
+  double largest_deflection = 0.0;    // m, from the undeformed geometry
+  int largest_node = -1;
+  double largest_from_rigid = 0.0;    // m, from the supports' rigid motion (the collapse measure)
+  int largest_from_rigid_node = -1;
+  std::vector<FloorReaction> reactions;  // at its end, floor on seat
+  bool collapsed = false;
+  bool out_of_range = false;          // collapsed by the small-displacement rule
 };
 
 struct SeatCouplingData {
@@ -119,9 +149,11 @@ struct SeatCouplingData {
   int event_limit_hits = 0;
   EnergyAbsorberState absorber;             // committed absorber state
   double max_stroke = 0.0;                  // m
+  FloorPreloadResult preload;               // the floor-deformation preload, if any (not copied: set at make)
 };
 
-// Builds the state for a model (sizes everything once).
+// Builds the state for a model (sizes everything once). With a floor-deformation preload the
+// seat starts from it: the preload is analysed here, before settling.
 SeatCouplingData make_seat_coupling_data(const Model& m);
 
 // Frames 1 (pan) and 2 (back) from the aircraft frame, the seat's last deflection and the

@@ -2,6 +2,7 @@
 // absorber stroke, load and energy), summary.json `seat` and model.json `seat.structure`.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <limits>
 
 #include "sim/model.hpp"
@@ -18,6 +19,45 @@ const std::string& node_name(const Model& m, int n) {
 }
 
 json vec(const Vec3& v) { return json::array({v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}); }
+
+// summary.json seat.floor_deformation: the preload as applied and what it did to the seat.
+json floor_deformation_summary(const Model& m, const SeatCouplingData& sd) {
+  const SeatStructureModel& ss = m.seat_structure;
+  const FloorDeformationModel& fd = ss.floor_deformation;
+  const FloorPreloadResult& p = sd.preload;
+  json s;
+  const char* kRails[2] = {"pitch", "roll"};
+  for (std::size_t r = 0; r < 2; ++r) {
+    const FloorRotation& rot = fd.rails[r];
+    if (rot.supports.empty()) continue;
+    json names = json::array();
+    for (int n : rot.supports) names.push_back(node_name(m, n));
+    s[kRails[r]] = {{"supports", names}, {"pivot", node_name(m, rot.supports.front())},
+                    {"axis", vec(rot.axis)}, {"angle_deg", rot.angle * 180.0 / kPi}};
+  }
+  s["translations"] = fd.translation == FloorTranslation::exact ? "exact" : "linearized";
+  s["hinges_formed"] = p.hinges_formed;
+  s["plastic_hinges"] = p.plastic_hinges;
+  s["hinge_events"] = p.events;  // the first entries of seat.hinge_events (phase floor_deformation)
+  s["plastic_work_J"] = p.plastic_work;
+  s["largest_deflection_m"] = p.largest_deflection;
+  if (p.largest_node >= 0) s["largest_deflection_node"] = node_name(m, p.largest_node);
+  s["largest_deflection_from_support_rigid_motion_m"] = p.largest_from_rigid;
+  if (p.largest_from_rigid_node >= 0) s["largest_deflection_from_support_rigid_motion_node"] = node_name(m, p.largest_from_rigid_node);
+  s["support_rigid_motion"] = {{"translation_m", vec(fd.rigid.translation)}, {"rotation_rad", vec(fd.rigid.rotation)}};
+  json reactions = json::array();
+  for (const FloorReaction& r : p.reactions)
+    reactions.push_back({{"node", node_name(m, r.node)}, {"force_N", vec(r.force)}, {"moment_N_m", vec(r.moment)}});
+  s["floor_reactions"] = reactions;
+  s["floor_reactions_note"] = "floor on seat at the end of the preload, before the occupant is seated, aircraft axes";
+  s["collapsed"] = p.collapsed;
+  if (p.out_of_range)
+    s["collapse_reason"] = "a deflection passed a tenth of the seat's size (beyond the small-displacement analysis)";
+  else if (p.collapsed)
+    s["collapse_reason"] = "mechanism (singular tangent stiffness)";
+  if (p.status == SeatUpdateStatus::EventLimit) s["event_limit"] = true;
+  return s;
+}
 
 }  // namespace
 
@@ -81,17 +121,21 @@ json seat_summary(const Model& m, const SimData& d) {
     s["largest_interface_residual_m"] = sd.largest_residual;
     s["collapsed"] = sd.collapsed;
     if (sd.collapsed) s["collapse_time_s"] = sd.collapse_time;
+    const char* phase = sd.preload.collapsed ? " in the floor-deformation preload" : "";
     if (sd.deflection_out_of_range)
-      s["collapse_reason"] = "a deflection passed a tenth of the seat's size (beyond the small-displacement analysis)";
+      s["collapse_reason"] = fmt::format("a deflection passed a tenth of the seat's size (beyond the small-displacement analysis){}", phase);
     else if (sd.collapsed)
-      s["collapse_reason"] = "mechanism (singular tangent stiffness)";
+      s["collapse_reason"] = fmt::format("mechanism (singular tangent stiffness){}", phase);
     s["plastic_hinges"] = st.plastic_hinge_count;
     s["plastic_work_J"] = st.plastic_work;
     s["load_work_J"] = st.external_work;  // work of the occupant's loads on the structure
     json events = json::array();
-    for (const HingeEvent& e : st.events)
-      events.push_back({{"time_s", e.parameter},
-                        {"kind", e.kind == HingeEventKind::Formed ? "formed" : "unloaded"},
+    for (std::size_t k = 0; k < st.events.size(); ++k) {
+      const HingeEvent& e = st.events[k];
+      // The preload's events are labelled by its fraction (0 -> 1), the run's by time.
+      const bool preload = k < sd.preload.events;
+      json ev = preload ? json{{"phase", "floor_deformation"}, {"preload_fraction", e.parameter}} : json{{"time_s", e.parameter}};
+      ev.update(json{{"kind", e.kind == HingeEventKind::Formed ? "formed" : "unloaded"},
                         {"element", e.element},
                         {"nodes", {node_name(m, ss.fe->description.beams[static_cast<std::size_t>(e.element)].node1),
                                    node_name(m, ss.fe->description.beams[static_cast<std::size_t>(e.element)].node2)}},
@@ -99,6 +143,8 @@ json seat_summary(const Model& m, const SimData& d) {
                         {"axial_force_N", e.axial_force},
                         {"moment_y_N_m", e.moment_y},
                         {"moment_z_N_m", e.moment_z}});
+      events.push_back(std::move(ev));
+    }
     s["hinge_events"] = events;
     if (st.events_dropped) s["hinge_events_dropped"] = st.events_dropped;
     if (sd.event_limit_hits) s["event_limit_hits"] = sd.event_limit_hits;
@@ -109,6 +155,7 @@ json seat_summary(const Model& m, const SimData& d) {
                        {"peak_moment_N_m", sd.peak_reaction_moment[k]}});
     s["floor_reactions"] = peaks;
     s["floor_reactions_note"] = "floor on seat, aircraft axes, largest magnitude over the analyses";
+    if (ss.floor_deformation.present) s["floor_deformation"] = floor_deformation_summary(m, sd);
   }
   if (ss.absorber.present)
     s["energy_absorber"] = {{"max_stroke_m", sd.max_stroke},

@@ -1,0 +1,147 @@
+// The test-2 floor-deformation preload in a run (cases/part25-test2-fe-seat.yaml): the case keys
+// and their errors, the preloaded seat the run starts from (its floor reactions balance with no
+// occupant on the seat: the seat's mass is neglected, so the floor's forces and moments must sum
+// to zero), and the keys acting (the same seat without them starts undeformed).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/case.hpp"
+#include "sim/compile_case.hpp"
+#include "sim/run.hpp"
+#include "sim/seat_coupling.hpp"
+
+namespace seatsim {
+namespace floor_deformation_case_test {}  // file-local (a named namespace: the tests build as a unity build)
+using namespace floor_deformation_case_test;
+namespace floor_deformation_case_test {
+
+const std::filesystem::path kCase = std::filesystem::path(SEATSIM_SOURCE_DIR) / "cases/part25-test2-fe-seat.yaml";
+
+std::string case_text() {
+  std::ifstream in(kCase);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The case text with its floor_deformation block replaced by `block` (indented as under structure).
+std::string with_floor_deformation(const std::string& block) {
+  const std::string t = case_text();
+  const std::string key = "    floor_deformation:\n";
+  const auto b = t.find(key);
+  EXPECT_NE(b, std::string::npos);
+  // The block is the key's line and the lines indented deeper below it.
+  std::size_t stop = b + key.size();
+  while (t.compare(stop, 6, "      ") == 0) stop = t.find('\n', stop) + 1;
+  return t.substr(0, b) + block + t.substr(stop);
+}
+
+std::string compile_error(const std::string& text) {
+  try {
+    compile_model(parse_case(text, "part25-test2-fe-seat.yaml"));
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(FloorDeformationCase, KeysCompileToThePrescribedRails) {
+  const Model m = compile_model(load_case(kCase));
+  const FloorDeformationModel& fd = m.seat_structure.floor_deformation;
+  ASSERT_TRUE(fd.present);
+  const SeatModel& fe = *m.seat_structure.fe;
+  EXPECT_EQ(fd.rails[0].supports.front(), find_seat_node(fe, "foot_rear_left"));
+  EXPECT_EQ(fd.rails[1].supports.size(), 2u);
+  EXPECT_NEAR(fd.rails[0].angle, 10.0 * kPi / 180.0, 1e-15);
+  // The pitched rail's front stud: 0.45 m ahead of the pivot, 10 deg about +y: θ × r is down.
+  const int front = find_seat_node(fe, "foot_front_left");
+  EXPECT_NEAR(fd.support_displacement(6 * front + 2), -0.45 * 10.0 * kPi / 180.0, 1e-12);
+  // The rolled (fixed) fittings: rx prescribed, translations none (they are on the roll axis).
+  const int rr = find_seat_node(fe, "foot_front_right");
+  EXPECT_NEAR(fd.support_displacement(6 * rr + 3), 10.0 * kPi / 180.0, 1e-15);
+  EXPECT_EQ(fd.support_displacement.segment<3>(6 * rr).norm(), 0.0);
+  bool listed = false;
+  for (const auto& a : m.assumptions) listed = listed || a.key == "seat.structure.floor_deformation";
+  EXPECT_TRUE(listed);
+}
+
+TEST(FloorDeformationCase, ErrorsNameTheKeyAndWhatWasExpected) {
+  std::string e = compile_error(with_floor_deformation(
+      "    floor_deformation:\n      pitch: {supports: foot_rear_left pan_22, angle: 10 deg}\n"));
+  EXPECT_NE(e.find("seat.structure.floor_deformation.pitch.supports"), std::string::npos) << e;
+  EXPECT_NE(e.find("'pan_22' is not a support"), std::string::npos) << e;
+  EXPECT_NE(e.find("line"), std::string::npos) << e;
+  e = compile_error(with_floor_deformation(
+      "    floor_deformation:\n      pitch: {supports: foot_rear_left foot_front_left}\n"
+      "      roll: {supports: foot_rear_right foot_front_left}\n"));
+  EXPECT_NE(e.find("seat.structure.floor_deformation.roll.supports"), std::string::npos) << e;
+  EXPECT_NE(e.find("'foot_front_left' is already listed under pitch.supports"), std::string::npos) << e;
+  e = compile_error(with_floor_deformation("    floor_deformation:\n      pitch: {angle: 10 deg}\n"));
+  EXPECT_NE(e.find("is given without pitch.supports"), std::string::npos) << e;
+  e = compile_error(with_floor_deformation("    floor_deformation:\n      pitch: {supports: foot_rear_left, angle: 100 deg}\n"));
+  EXPECT_NE(e.find("seat.structure.floor_deformation.pitch.angle"), std::string::npos) << e;
+  // On a rigid seat.
+  const std::string rigid = R"(
+name: rigid
+seat:
+  type: rigid
+  structure:
+    floor_deformation:
+      pitch: {supports: a b, angle: 10 deg}
+)";
+  e = compile_error(rigid);
+  EXPECT_NE(e.find("seat.structure.floor_deformation"), std::string::npos) << e;
+  EXPECT_NE(e.find("finite_element seat only"), std::string::npos) << e;
+}
+
+TEST(FloorDeformationCase, PreloadedSeatBalancesAtTheFloorAndTheKeysAct) {
+  const Model m = compile_model(load_case(kCase));
+  const SeatCouplingData sd = make_seat_coupling_data(m);
+  const SeatModel& fe = *m.seat_structure.fe;
+  ASSERT_FALSE(sd.preload.collapsed);
+  EXPECT_EQ(sd.preload.status, SeatUpdateStatus::Reached);
+  // No occupant load yet and the seat's mass neglected: the floor's forces and moments balance.
+  Vec3 f = Vec3::Zero(), mo = Vec3::Zero();
+  double scale_f = 0.0, scale_m = 0.0;
+  for (const FloorReaction& r : sd.preload.reactions) {
+    const Vec3& x = fe.description.nodes[static_cast<std::size_t>(r.node)].position;
+    f += r.force;
+    mo += r.moment + x.cross(r.force);
+    scale_f = std::max(scale_f, r.force.norm());
+    scale_m = std::max(scale_m, r.moment.norm() + x.norm() * r.force.norm());
+  }
+  EXPECT_GT(scale_f, 100.0) << "a 10 deg preload on a tube seat should load its fittings";
+  EXPECT_LT(f.norm(), 1e-9 * scale_f);
+  EXPECT_LT(mo.norm(), 1e-9 * scale_m);
+  // The prescribed values are the supports' held displacements.
+  const int front = find_seat_node(fe, "foot_front_left");
+  EXPECT_EQ(node_translation(*sd.fe, front).z(), m.seat_structure.floor_deformation.support_displacement(6 * front + 2));
+  // The same case without the keys: the seat starts undeformed and unloaded.
+  const Model plain = compile_model(parse_case(with_floor_deformation(""), "plain.yaml"));
+  ASSERT_FALSE(plain.seat_structure.floor_deformation.present);
+  const SeatCouplingData sp = make_seat_coupling_data(plain);
+  EXPECT_EQ(sp.fe->displacement.norm(), 0.0);
+  for (const FloorReaction& r : sp.reactions) EXPECT_EQ(r.force.norm(), 0.0);
+  EXPECT_GT(sd.fe->displacement.norm(), 0.01);
+}
+
+TEST(FloorDeformationCase, RunCompletesAndReportsThePreload) {
+  const RunOutput out = run_simulation(compile_model(load_case(kCase)));
+  ASSERT_EQ(out.status, RunStatus::completed) << out.failure;
+  const auto& s = out.summary["seat"];
+  ASSERT_TRUE(s.contains("floor_deformation")) << s.dump();
+  const auto& fd = s["floor_deformation"];
+  EXPECT_EQ(fd["pitch"]["pivot"], "foot_rear_left");
+  EXPECT_NEAR(fd["pitch"]["angle_deg"].get<double>(), 10.0, 1e-12);
+  EXPECT_EQ(fd["floor_reactions"].size(), 4u);
+  const std::size_t n = fd["hinge_events"].get<std::size_t>();
+  ASSERT_LE(n, s["hinge_events"].size());
+  for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(s["hinge_events"][k]["phase"], "floor_deformation");
+  EXPECT_GE(s["plastic_work_J"].get<double>(), fd["plastic_work_J"].get<double>());
+}
+
+}  // namespace
+}  // namespace seatsim
