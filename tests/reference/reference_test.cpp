@@ -36,6 +36,8 @@ const std::vector<std::string> kFigures = {
     "/restraint/peak_tension_N/lap_left", "/restraint/peak_tension_N/lap_right",
     "/restraint/peak_tension_N/shoulder", "/restraint/peak_tension_N/shoulder_left",
     "/restraint/peak_tension_N/shoulder_right", "/seat/energy_absorber/max_stroke_m",
+    // The test-2 floor-deformation preload (cases/part25-test2-fe-seat.yaml only).
+    "/seat/floor_deformation/plastic_work_J", "/seat/floor_deformation/largest_deflection_m",
 };
 
 // Relative tolerance: 2 %, well above the run-to-run spread of a deterministic code (zero) and

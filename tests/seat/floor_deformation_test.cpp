@@ -68,11 +68,12 @@ TEST(FloorDeformation, SettledEndOfFixedFixedBeamCarries12EIdOverL3And6EIdOverL2
     EXPECT_EQ(s.plastic_hinge_count, 0);
     const auto r = compute_floor_reactions(m, s);
     const double shear = 12 * ei * d / (kL * kL * kL), moment = 6 * ei * d / (kL * kL);
-    // The floor pulls b down and pushes a up; both ends turn the beam back (moments about y).
-    EXPECT_NEAR(r[1].force.z(), -shear, 1e-9 * shear) << segments;
-    EXPECT_NEAR(r[0].force.z(), shear, 1e-9 * shear);
-    EXPECT_NEAR(r[0].moment.y(), -moment, 1e-9 * moment);
-    EXPECT_NEAR(r[1].moment.y(), -moment, 1e-9 * moment);
+    // The floor holds b up against the beam and a down; the end moments (about y, both of one
+    // sign) balance the couple of the two shears: M_a + M_b = F L.
+    EXPECT_NEAR(r[1].force.z(), shear, 1e-9 * shear) << segments;
+    EXPECT_NEAR(r[0].force.z(), -shear, 1e-9 * shear);
+    EXPECT_NEAR(r[0].moment.y(), moment, 1e-9 * moment);
+    EXPECT_NEAR(r[1].moment.y(), moment, 1e-9 * moment);
     EXPECT_NEAR(node_translation(s, 1).z(), d, 1e-15);  // the prescribed value is the node's motion
     expect_reactions_balance(m, s, shear, moment);
   }
@@ -195,10 +196,10 @@ TEST(FloorDeformation, SupportRigidFitRecoversARigidRotationOfTheSupports) {
   const FloorRotation rot{{a, b, c, e}, Vec3::UnitY(), angle};
   const Eigen::VectorXd u = compute_floor_deformation(m, std::span(&rot, 1), FloorTranslation::linearized);
   const SupportRigidMotion fit = fit_support_motion(m, u);
-  EXPECT_LT((fit.rotation - angle * Vec3::UnitY()).norm(), 1e-9 * angle);
+  EXPECT_LT((fit.rotation - angle * Vec3::UnitY()).norm(), 1e-8 * angle);  // the fit's regularisation is 1e-9 of A's trace
   EXPECT_LT((fit.translation - (angle * Vec3::UnitY()).cross(fit.center)).norm(), 1e-12);
   const SeatState s = prescribe(m, u);
-  EXPECT_LT(largest_deflection_from(m, s, fit), 1e-9);
+  EXPECT_LT(largest_deflection_from(m, s, fit), 1e-8);
   // Without a preload the fit is zero and the measure is the plain largest translation.
   const SupportRigidMotion none = fit_support_motion(m, Eigen::VectorXd::Zero(m.dof_count));
   EXPECT_EQ(none.translation.norm(), 0.0);

@@ -73,7 +73,7 @@ TEST(FloorDeformationCase, ErrorsNameTheKeyAndWhatWasExpected) {
       "    floor_deformation:\n      pitch: {supports: foot_rear_left pan_22, angle: 10 deg}\n"));
   EXPECT_NE(e.find("seat.structure.floor_deformation.pitch.supports"), std::string::npos) << e;
   EXPECT_NE(e.find("'pan_22' is not a support"), std::string::npos) << e;
-  EXPECT_NE(e.find("line"), std::string::npos) << e;
+  EXPECT_EQ(e.rfind("part25-test2-fe-seat.yaml:", 0), 0u) << e;  // file:line:column: key path: message
   e = compile_error(with_floor_deformation(
       "    floor_deformation:\n      pitch: {supports: foot_rear_left foot_front_left}\n"
       "      roll: {supports: foot_rear_right foot_front_left}\n"));
