@@ -86,6 +86,12 @@ RigidFit make_fit(const SeatModel& fe, std::vector<int> nodes) {
   return f;
 }
 
+// A floor-deformation preload is asked for by a rail's supports (its other keys have defaults,
+// which `seatsim show` writes out).
+bool has_floor_deformation(const Case& c) {
+  return c.present("seat.structure.floor_deformation.pitch.supports") || c.present("seat.structure.floor_deformation.roll.supports");
+}
+
 // seat.structure.floor_deformation: the test-2 preload (floor_deformation.hpp). Listed nodes
 // must be supports, and each support moves with one rail at most.
 void compile_floor_deformation(const Case& c, const NameIndex& nodes, Model& m) {
@@ -98,10 +104,7 @@ void compile_floor_deformation(const Case& c, const NameIndex& nodes, Model& m) 
   std::vector<std::string> owner(fe.description.nodes.size());
   for (std::size_t r = 0; r < 2; ++r) {
     const std::string p = base + "." + kRails[r];
-    if (!c.present(p + ".supports")) {
-      if (c.node(p + ".angle").given) c.fail(p + ".angle", fmt::format("is given without {}.supports", kRails[r]));
-      continue;
-    }
+    if (!c.present(p + ".supports")) continue;  // (an angle alone is its default: `seatsim show` writes it)
     FloorRotation& rot = fd.rails[r];
     rot.supports = nodes.list(p + ".supports");
     if (rot.supports.empty()) c.fail(p + ".supports", "needs at least one support node (the first is the pivot)");
@@ -118,7 +121,6 @@ void compile_floor_deformation(const Case& c, const NameIndex& nodes, Model& m) 
     rot.angle = c.number(p + ".angle");
     fd.present = true;
   }
-  if (!fd.present) c.fail(base, "needs pitch.supports or roll.supports");
   fd.translation = c.text(base + ".translations") == "exact" ? FloorTranslation::exact : FloorTranslation::linearized;
   fd.support_displacement = compute_floor_deformation(fe, fd.rails, fd.translation);
   fd.rigid = fit_support_motion(fe, fd.support_displacement);
@@ -233,7 +235,7 @@ void compile_structure(const Case& c, Model& m) {
     if (c.present(p)) ss.anchor_node[static_cast<std::size_t>(a)] = nodes(p, c.text(p));
   }
   ss.output_nodes = nodes.list(base + ".output_nodes");
-  if (c.node(base + ".floor_deformation").given) compile_floor_deformation(c, nodes, m);
+  if (has_floor_deformation(c)) compile_floor_deformation(c, nodes, m);
   ss.mode = c.text(base + ".coupling.mode") == "every_step" ? SeatCouplingMode::every_step : SeatCouplingMode::load_increments;
   ss.load_increment = c.number(base + ".coupling.load_increment");
   ss.yielded_increment = c.number(base + ".coupling.yielded_increment");
@@ -310,8 +312,9 @@ void compile_seat_structure(const Case& c, Model& m) {
         c.fail(std::string("seat.structure.") + key, "is given but seat.type is rigid (use seat.type: finite_element)");
     if (c.present("seat.energy_absorber.node"))
       c.fail("seat.energy_absorber.node", "applies to a finite_element seat only");
-    if (c.node("seat.structure.floor_deformation").given)
-      c.fail("seat.structure.floor_deformation",
+    if (has_floor_deformation(c))
+      c.fail(c.present("seat.structure.floor_deformation.pitch.supports") ? "seat.structure.floor_deformation.pitch.supports"
+                                                                          : "seat.structure.floor_deformation.roll.supports",
              "applies to a finite_element seat only (the preload deforms the seat structure; seat.type is rigid)");
   }
   for (int a = 0; a < kBeltSectionCount; ++a) {

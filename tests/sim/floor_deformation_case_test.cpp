@@ -79,8 +79,6 @@ TEST(FloorDeformationCase, ErrorsNameTheKeyAndWhatWasExpected) {
       "      roll: {supports: foot_rear_right foot_front_left}\n"));
   EXPECT_NE(e.find("seat.structure.floor_deformation.roll.supports"), std::string::npos) << e;
   EXPECT_NE(e.find("'foot_front_left' is already listed under pitch.supports"), std::string::npos) << e;
-  e = compile_error(with_floor_deformation("    floor_deformation:\n      pitch: {angle: 10 deg}\n"));
-  EXPECT_NE(e.find("is given without pitch.supports"), std::string::npos) << e;
   e = compile_error(with_floor_deformation("    floor_deformation:\n      pitch: {supports: foot_rear_left, angle: 100 deg}\n"));
   EXPECT_NE(e.find("seat.structure.floor_deformation.pitch.angle"), std::string::npos) << e;
   // On a rigid seat.
@@ -95,6 +93,17 @@ seat:
   e = compile_error(rigid);
   EXPECT_NE(e.find("seat.structure.floor_deformation"), std::string::npos) << e;
   EXPECT_NE(e.find("finite_element seat only"), std::string::npos) << e;
+}
+
+TEST(FloorDeformationCase, ExpandedCaseWithoutThePreloadParsesBackWithout) {
+  // `seatsim show` writes every default, floor_deformation's angles and translations included:
+  // those alone must not ask for a preload (nor fail on a rigid seat).
+  const Case fe = load_case(std::filesystem::path(SEATSIM_SOURCE_DIR) / "cases/fe-seat-example.yaml");
+  const std::string text = expanded_yaml(fe);
+  ASSERT_NE(text.find("floor_deformation:"), std::string::npos);
+  EXPECT_FALSE(compile_model(parse_case(text, "expanded.yaml")).seat_structure.floor_deformation.present);
+  const Case rigid = load_case(std::filesystem::path(SEATSIM_SOURCE_DIR) / "cases/cami-sled.yaml");
+  EXPECT_FALSE(compile_model(parse_case(expanded_yaml(rigid), "expanded.yaml")).seat_structure.finite_element);
 }
 
 TEST(FloorDeformationCase, PreloadedSeatBalancesAtTheFloorAndTheKeysAct) {
