@@ -120,6 +120,32 @@ TEST(FloorDeformation, BeyondYieldBothEndsHingeAtMpAndTurnRigidlyBetweenThem) {
   expect_reactions_balance(m, s, mp / kL, mp);
 }
 
+TEST(FloorDeformation, LoadsAfterThePreloadHoldItAndSuperposeWhileElastic) {
+  // The dynamic coupling's calls (load only) keep the prescribed values; in the elastic range the
+  // state is the sum of the preload's and the load's alone (linearity).
+  const SeatModel m = fixed_fixed(4);
+  const double d = 1e-4;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(m.dof_count);
+  u(6 * 1 + 2) = d;
+  SeatState s = prescribe(m, u);
+  Eigen::VectorXd p = make_seat_load_vector(m);
+  const int mid = 3;  // the middle one of the three interior nodes (add_member numbers them 2, 3, 4)
+  add_nodal_load(m, p, mid, Vec3(0, 0, -50.0));
+  ASSERT_EQ(advance_seat_state(m, s, p, {0.0, 1.0}), SeatUpdateStatus::Reached);
+  EXPECT_EQ(s.plastic_hinge_count, 0);
+  EXPECT_EQ(node_translation(s, 1).z(), d);
+  EXPECT_EQ(s.support_displacement(6 * 1 + 2), d);
+  SeatState load_only = make_seat_state(m);
+  ASSERT_EQ(advance_seat_state(m, load_only, p), SeatUpdateStatus::Reached);
+  const SeatState pre = prescribe(m, u);
+  const auto r = compute_floor_reactions(m, s), r_load = compute_floor_reactions(m, load_only), r_pre = compute_floor_reactions(m, pre);
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    EXPECT_LT((r[k].force - r_load[k].force - r_pre[k].force).norm(), 1e-9 * 50.0) << k;
+    EXPECT_LT((r[k].moment - r_load[k].moment - r_pre[k].moment).norm(), 1e-9 * 50.0 * kL) << k;
+  }
+  EXPECT_LT((s.displacement - load_only.displacement - pre.displacement).norm(), 1e-12);
+}
+
 // An L-shaped frame held at one fully fixed fitting, rotated: it turns rigidly.
 SeatModel cantilever_frame(bool second_fixed_support) {
   SeatDescription d;
