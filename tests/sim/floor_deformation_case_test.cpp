@@ -138,7 +138,11 @@ TEST(FloorDeformationCase, PreloadedSeatBalancesAtTheFloorAndTheKeysAct) {
 }
 
 TEST(FloorDeformationCase, RunCompletesAndReportsThePreload) {
-  const RunOutput out = run_simulation(compile_model(load_case(kCase)));
+  // The preload is applied and reported before t = 0, so 10 ms of the run are enough here (the
+  // whole case runs in tests/reference; under the sanitizers this FE run is ~20x slower).
+  Model m = compile_model(load_case(kCase));
+  m.sim.duration = 0.01;
+  const RunOutput out = run_simulation(m);
   ASSERT_EQ(out.status, RunStatus::completed) << out.failure;
   const auto& s = out.summary["seat"];
   ASSERT_TRUE(s.contains("floor_deformation")) << s.dump();
