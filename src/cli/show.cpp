@@ -55,8 +55,9 @@ void add_show_command(CLI::App& app) {
   cmd->add_flag("--no-settle", no_settle, "Do not settle the occupant to print its initial position");
   cmd->callback([] {
     try {
-      const Case c = load_case(case_file);
+      Case c = load_case(case_file);
       const Model m = compile_model(c);  // the checks across keys, so `show` rejects what `run` would
+      omit_standard_test_keys(c);        // so that the expanded case parses back
       fmt::print("{}", expanded_yaml(c));
       if (!no_settle) print_initial_position(find_initial_position(m));
       print_occupant(m);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "io/schema.hpp"
@@ -50,6 +51,7 @@ struct Case {
 
   // Lookups by dotted path; a path outside the schema is a programming error (std::logic_error).
   const CaseNode& node(std::string_view path) const;
+  CaseNode& node(std::string_view path) { return const_cast<CaseNode&>(std::as_const(*this).node(path)); }
   bool present(std::string_view path) const { return node(path).present; }
   double number(std::string_view path) const;
   std::array<double, 3> vector(std::string_view path) const;

@@ -16,6 +16,10 @@ void compile_restraint(const Case& c, Model& m);
 void check_standard_test_keys(const Case& c);
 void compile_standard_test(const Case& c, CrashModel& m);
 void add_standard_test_assumptions(const Case& c, Model& m);
+// For `seatsim show`: with crash.standard, the pulse and attitude keys it sets are not keys of the
+// case (their defaults are not the values used, and given beside it they are an error), so they
+// are marked absent and the expanded case parses back.
+void omit_standard_test_keys(Case& c);
 // Finite-element seat and energy absorber (compile_seat.cpp); after the seat planes and anchors.
 void compile_seat_structure(const Case& c, Model& m);
 

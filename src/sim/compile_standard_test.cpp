@@ -6,17 +6,30 @@
 
 namespace seatsim {
 
+namespace {
+
+// The keys a standard test sets.
+constexpr const char* kStandardTestKeys[] = {
+    "crash.pulse.shape",         "crash.pulse.peak",          "crash.pulse.duration",
+    "crash.pulse.velocity_change", "crash.pulse.rise_time",   "crash.pulse.fall_time",
+    "crash.pulse.direction.azimuth", "crash.pulse.direction.elevation", "crash.initial_attitude.yaw",
+    "crash.initial_attitude.pitch", "crash.initial_attitude.roll"};
+
+}  // namespace
+
 // (Checked before the pulse is compiled, so the message names the conflict.)
 void check_standard_test_keys(const Case& c) {
   if (!c.present("crash.standard")) {
     if (c.present("crash.standard_yaw")) c.fail("crash.standard_yaw", "needs crash.standard");
     return;
   }
-  for (const char* k : {"crash.pulse.shape", "crash.pulse.peak", "crash.pulse.duration", "crash.pulse.velocity_change",
-                        "crash.pulse.rise_time", "crash.pulse.fall_time", "crash.pulse.direction.azimuth",
-                        "crash.pulse.direction.elevation", "crash.initial_attitude.yaw",
-                        "crash.initial_attitude.pitch", "crash.initial_attitude.roll"})
+  for (const char* k : kStandardTestKeys)
     if (c.node(k).given) c.fail(k, "is set by crash.standard; remove one of the two");
+}
+
+void omit_standard_test_keys(Case& c) {
+  if (!c.present("crash.standard")) return;
+  for (const char* k : kStandardTestKeys) c.node(k).present = false;
 }
 
 void compile_standard_test(const Case& c, CrashModel& m) {
