@@ -109,23 +109,41 @@ struct LimbMotion {
   return m;
 }
 
+// Four lanes' scalars, gathered lane by lane into arrays and then loaded as packs: filling a
+// pack's lanes in a loop compiles to a broadcast and a masked blend per lane (a variable lane
+// index), four instructions where a store is one.
+struct LaneArrays3 {
+  double c[3][4];
+  lanes4::V3 packs() const {
+    return {{pack4::load_pack<lanes4::Pack4>(c[0]), pack4::load_pack<lanes4::Pack4>(c[1]),
+             pack4::load_pack<lanes4::Pack4>(c[2])}};
+  }
+};
+
 void limb_kinematics(const OccupantModel& model, OccupantData& d) {
   using namespace lanes4;
+  using pack4::load_pack;
+  // The hinges' sines and cosines first, while no pack is live across the calls (each call would
+  // spill and reload them all).
+  const Segments& sh = kLimbHinges;
+  double hsin[4], hcos[4];
+  for (int l = 0; l < 4; ++l) sine_cosine(d.q[kSegmentLayout[sh[l]].q_index], hsin[l], hcos[l]);
+
   // Ball joints: E from the normalised quaternion (Eigen's toRotationMatrix, lane by lane).
   const Segments& sb = kLimbBalls;
   Segments par;
-  V3 b, ip, jw;
-  Pack4 qw, qx, qy, qz;
+  LaneArrays3 b, ip, jw;
+  double quat[4][4];  // w, x, y, z by lane
   for (int l = 0; l < 4; ++l) {
     const int i = sb[l];
     const SegmentLayout& L = kSegmentLayout[i];
     const JointGeometry& g = model.joints[i - 1];
     par[l] = L.parent;
     const Quat qn = quat_at(d.q, L.q_index).normalized();
-    qw[l] = qn.w();
-    qx[l] = qn.x();
-    qy[l] = qn.y();
-    qz[l] = qn.z();
+    quat[0][l] = qn.w();
+    quat[1][l] = qn.x();
+    quat[2][l] = qn.y();
+    quat[3][l] = qn.z();
     for (int k = 0; k < 3; ++k) {
       b.c[k][l] = g.in_child[k];
       ip.c[k][l] = g.in_parent[k];
@@ -135,29 +153,25 @@ void limb_kinematics(const OccupantModel& model, OccupantData& d) {
     s.block<3, 3>(0, 0).setIdentity();
     s.block<3, 3>(3, 0) = skew(g.in_child);  // rotation about the joint centre b: v = b x w
   }
-  const M3 e = quat_rotation(qw, qx, qy, qz);
+  const M3 e = quat_rotation(load_pack<Pack4>(quat[0]), load_pack<Pack4>(quat[1]), load_pack<Pack4>(quat[2]),
+                             load_pack<Pack4>(quat[3]));
   scatter_m3(d.joint_rotation, sb, e);
   LimbMotion trunk;  // the parents' motion
   trunk.rotation = gather_m3(d.rotation, par);
   trunk.position = gather3(d.position, par);
   trunk.w = gather3(d.body_velocity, par, 0);
   trunk.u = gather3(d.body_velocity, par, 3);
-  const LimbMotion upper = limb_motion(d, sb, e, b, ip, jw, cross(b, jw), trunk);
+  const V3 bp = b.packs(), jwp = jw.packs();
+  const LimbMotion upper = limb_motion(d, sb, e, bp, ip.packs(), jwp, cross(bp, jwp), trunk);
 
   // Hinges about y: E = [c 0 s; 0 1 0; -s 0 c] (set_hinge_rotation, stored lane by lane: a pack store
   // of its zeros is a register vmovq that valgrind 3.19 cannot decode), S = [e_y; b x e_y].
-  const Segments& sh = kLimbHinges;
-  V3 bh, iph, jwh, juh;
-  Pack4 cs, sn;
+  LaneArrays3 bh, iph, jwh, juh;
   for (int l = 0; l < 4; ++l) {
     const int i = sh[l];
     const SegmentLayout& L = kSegmentLayout[i];
     const JointGeometry& g = model.joints[i - 1];
-    double sl, cl;
-    sine_cosine(d.q[L.q_index], sl, cl);
-    set_hinge_rotation(cl, sl, d.joint_rotation[i]);
-    cs[l] = cl;
-    sn[l] = sl;
+    set_hinge_rotation(hcos[l], hsin[l], d.joint_rotation[i]);
     Mat6& s = d.motion_subspace[i];
     const Vec3 ey = Vec3::UnitY();
     s.col(0).head<3>() = ey;
@@ -170,12 +184,13 @@ void limb_kinematics(const OccupantModel& model, OccupantData& d) {
       juh.c[k][l] = s(3 + k, 0) * qd;
     }
   }
+  const Pack4 cs = load_pack<Pack4>(hcos), sn = load_pack<Pack4>(hsin);
   M3 eh;
   const Pack4 zero = pack4::broadcast(0.0), one = pack4::broadcast(1.0);
   eh.a[0][0] = cs, eh.a[0][1] = zero, eh.a[0][2] = sn;
   eh.a[1][0] = zero, eh.a[1][1] = one, eh.a[1][2] = zero;
   eh.a[2][0] = -sn, eh.a[2][1] = zero, eh.a[2][2] = cs;
-  limb_motion(d, sh, eh, bh, iph, jwh, juh, upper);
+  limb_motion(d, sh, eh, bh.packs(), iph.packs(), jwh.packs(), juh.packs(), upper);
 }
 
 }  // namespace
