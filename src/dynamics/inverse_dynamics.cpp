@@ -81,8 +81,8 @@ struct LimbPass {
 // them; nothing else reads a limb's, the packs carry them).
 template <bool kZeroVdot, int kNvLimb, bool kOutputs, bool kScratch>
 inline LimbPass forward_limbs(const OccupantModel& model, OccupantData& d, [[maybe_unused]] const VecV& vdot,
-                              const Vec3& gravity, const lanes4::Segments& seg, const lanes4::V3& pw,
-                              const lanes4::V3& pu) {
+                              const Vec3& gravity, const lanes4::Segments& seg, const LimbKinematicsPacks& kp,
+                              const lanes4::V3& pw, const lanes4::V3& pu) {
   using namespace lanes4;
   V3 inertia, w_ext_m, w_ext_f;
   Pack4 mass;
@@ -97,10 +97,10 @@ inline LimbPass forward_limbs(const OccupantModel& model, OccupantData& d, [[may
     }
   }
   LimbPass p;
-  p.e = gather_m3(d.joint_rotation, seg);
-  p.r = gather3(d.joint_offset, seg);
-  p.aw = gather3(d.velocity_bias, seg, 0) + transpose_times(p.e, pw);
-  p.au = gather3(d.velocity_bias, seg, 3) + transpose_times(p.e, pu - cross(p.r, pw));
+  p.e = load_m3(kp.joint_rotation);
+  p.r = load3(kp.joint_offset);
+  p.aw = load3(kp.velocity_bias) + transpose_times(p.e, pw);
+  p.au = load3(kp.velocity_bias + 3) + transpose_times(p.e, pu - cross(p.r, pw));
   if constexpr (!kZeroVdot) {
     for (int k = 0; k < kNvLimb; ++k) {
       Pack4 qdd;
@@ -111,19 +111,19 @@ inline LimbPass forward_limbs(const OccupantModel& model, OccupantData& d, [[may
       V3 top;
       for (int r = 0; r < 3; ++r) top.c[r] = qdd * pack4::broadcast(r == unit ? 1.0 : 0.0);
       p.aw = p.aw + top;
-      p.au = p.au + qdd * gather3(d.motion_subspace, seg, 6 * k + 3);
+      p.au = p.au + qdd * load3(kp.subspace_lower + 3 * k);
     }
   }
   if constexpr (kScratch) {
     scatter3(d.scratch_acc, seg, p.aw, 0);
     scatter3(d.scratch_acc, seg, p.au, 3);
   }
-  const V3 vw = gather3(d.body_velocity, seg, 0), vu = gather3(d.body_velocity, seg, 3);
+  const V3 vw = load3(kp.body_velocity), vu = load3(kp.body_velocity + 3);
   const V3 ivw = {{inertia.c[0] * vw.c[0], inertia.c[1] * vw.c[1], inertia.c[2] * vw.c[2]}};
   const V3 ivu = mass * vu;
   const V3 fw0 = {{inertia.c[0] * p.aw.c[0], inertia.c[1] * p.aw.c[1], inertia.c[2] * p.aw.c[2]}};
   const V3 fu0 = mass * p.au;
-  const M3 rot = gather_m3(d.rotation, seg);
+  const M3 rot = load_m3(kp.rotation);
   p.fw = (fw0 + (cross(vw, ivw) + cross(vu, ivu))) - transpose_times_plain(rot, w_ext_m);
   p.fu = (fu0 + cross(vw, ivu)) - transpose_times_plain(rot, w_ext_f);
   if constexpr (kOutputs) {
@@ -142,7 +142,7 @@ inline void force_to_parent(const LimbPass& p, lanes4::V3& top, lanes4::V3& fp) 
 }
 
 // compute_accelerations_and_reactions' outputs of four limbs from their final pass (see there).
-inline void limb_outputs(const OccupantModel& model, OccupantData& d, const lanes4::Segments& seg, const LimbPass& p) {
+inline void limb_outputs(OccupantData& d, const lanes4::Segments& seg, const LimbKinematicsPacks& kp, const LimbPass& p) {
   using namespace lanes4;
   scatter3(d.body_acceleration, seg, p.aw, 0);
   scatter3(d.body_acceleration, seg, p.au, 3);
@@ -150,9 +150,7 @@ inline void limb_outputs(const OccupantModel& model, OccupantData& d, const lane
   scatter3(d.acceleration_body, seg, ab);
   scatter3(d.acceleration, seg, times(p.rot, ab));
   scatter3(d.angular_acceleration, seg, times(p.rot, p.aw));
-  V3 b;
-  for (int l = 0; l < 4; ++l)
-    for (int k = 0; k < 3; ++k) b.c[k][l] = model.joints[seg[l] - 1].in_child[k];
+  const V3 b = load3(kp.in_child);
   const V3 moment = p.fw - cross(b, p.fu);
   for (int l = 0; l < 4; ++l) {
     JointReaction& jr = d.reaction[seg[l] - 1];
@@ -174,11 +172,11 @@ inline void limbs_newton_euler(const OccupantModel& model, OccupantData& d, cons
   const Segments& sh = kLimbHinges;
   Segments par;
   for (int l = 0; l < 4; ++l) par[l] = kSegmentLayout[sb[l]].parent;
-  LimbPass upper = forward_limbs<kZeroVdot, 3, kOutputs, kScratch>(model, d, vdot, gravity, sb,
+  LimbPass upper = forward_limbs<kZeroVdot, 3, kOutputs, kScratch>(model, d, vdot, gravity, sb, d.limb_packs[0],
                                                                   gather3(d.scratch_acc, par, 0),
                                                                   gather3(d.scratch_acc, par, 3));
   const LimbPass lower =
-      forward_limbs<kZeroVdot, 1, kOutputs, kScratch>(model, d, vdot, gravity, sh, upper.aw, upper.au);
+      forward_limbs<kZeroVdot, 1, kOutputs, kScratch>(model, d, vdot, gravity, sh, d.limb_packs[1], upper.aw, upper.au);
   if constexpr (kScratch) {
     scatter3(d.scratch_force, sh, lower.fw, 0);
     scatter3(d.scratch_force, sh, lower.fu, 3);
@@ -186,7 +184,8 @@ inline void limbs_newton_euler(const OccupantModel& model, OccupantData& d, cons
   // Backward: the hinges' tau = S^T f (subspace_dot<1>: f1 + (s3 f3 + s5 f5)), their forces into
   // the ball lanes.
   if constexpr (kTau) {
-    const Pack4 s3 = gather(d.motion_subspace, sh, 3), s5 = gather(d.motion_subspace, sh, 5);
+    const LimbKinematicsPacks& kp = d.limb_packs[1];
+    const Pack4 s3 = load(kp.subspace_lower[0]), s5 = load(kp.subspace_lower[2]);
     const Pack4 t = lower.fw.c[1] + (s3 * lower.fu.c[0] + s5 * lower.fu.c[2]);
     for (int l = 0; l < 4; ++l) tau[kSegmentLayout[sh[l]].v_index] = t[l];
   }
@@ -201,9 +200,10 @@ inline void limbs_newton_euler(const OccupantModel& model, OccupantData& d, cons
   // The balls' tau (subspace_dot<3> on S = [1; [b]x]: columns (0, s4, s5), (s3, 0, s5), (s3, s4, 0)
   // of the lower block), then their forces into the trunk, the last lane first.
   if constexpr (kTau) {
-    const Pack4 s40 = gather(d.motion_subspace, sb, 4), s50 = gather(d.motion_subspace, sb, 5);
-    const Pack4 s31 = gather(d.motion_subspace, sb, 9), s51 = gather(d.motion_subspace, sb, 11);
-    const Pack4 s32 = gather(d.motion_subspace, sb, 15), s42 = gather(d.motion_subspace, sb, 16);
+    const LimbKinematicsPacks& kp = d.limb_packs[0];
+    const Pack4 s40 = load(kp.subspace_lower[1]), s50 = load(kp.subspace_lower[2]);
+    const Pack4 s31 = load(kp.subspace_lower[3]), s51 = load(kp.subspace_lower[5]);
+    const Pack4 s32 = load(kp.subspace_lower[6]), s42 = load(kp.subspace_lower[7]);
     const V3& fw = upper.fw;
     const V3& fu = upper.fu;
     const Pack4 t0 = (fw.c[0] + s40 * fu.c[1]) + s50 * fu.c[2];
@@ -217,8 +217,8 @@ inline void limbs_newton_euler(const OccupantModel& model, OccupantData& d, cons
     }
   }
   if constexpr (kOutputs) {
-    limb_outputs(model, d, sh, lower);
-    limb_outputs(model, d, sb, upper);
+    limb_outputs(d, sh, d.limb_packs[1], lower);
+    limb_outputs(d, sb, d.limb_packs[0], upper);
   }
   force_to_parent(upper, top, fp);
   for (int l = 3; l >= 0; --l) {

@@ -86,24 +86,36 @@ struct LimbMotion {
 
 // Everything of segment_kinematics after E and S for four segments: r = in_parent - E b;
 // R = R_p E; x = x_p + R_p r; v = [E^T w_p; E^T (u_p - r x w_p)] + v_J; c = v x v_J; R w, R u.
-[[gnu::always_inline]] inline LimbMotion limb_motion(OccupantData& d, const lanes4::Segments& seg, const lanes4::M3& e,
-                              const lanes4::V3& b, const lanes4::V3& in_parent, const lanes4::V3& jw,
-                              const lanes4::V3& ju, const LimbMotion& parent) {
+// Each also kept packed in `packs` (OccupantData::limb_packs) for the RNEA.
+[[gnu::always_inline]] inline LimbMotion limb_motion(OccupantData& d, LimbKinematicsPacks& packs,
+                                                     const lanes4::Segments& seg, const lanes4::M3& e,
+                                                     const lanes4::V3& b, const lanes4::V3& in_parent,
+                                                     const lanes4::V3& jw, const lanes4::V3& ju,
+                                                     const LimbMotion& parent) {
   using namespace lanes4;
+  store_m3(packs.joint_rotation, e);
+  store3(packs.in_child, b);
   const V3 r = in_parent - times(e, b);
   scatter3(d.joint_offset, seg, r);
+  store3(packs.joint_offset, r);
   LimbMotion m;
   m.rotation = times(parent.rotation, e);
   scatter_m3(d.rotation, seg, m.rotation);
+  store_m3(packs.rotation, m.rotation);
   m.position = parent.position + times(parent.rotation, r);
   scatter3(d.position, seg, m.position);
   m.w = transpose_times(e, parent.w) + jw;
   m.u = transpose_times(e, parent.u - cross(r, parent.w)) + ju;
   scatter3(d.body_velocity, seg, m.w, 0);
   scatter3(d.body_velocity, seg, m.u, 3);
+  store3(packs.body_velocity, m.w);
+  store3(packs.body_velocity + 3, m.u);
   // S is constant in body axes, so the velocity-product term is v_i x (S qdot).
-  scatter3(d.velocity_bias, seg, cross(m.w, jw), 0);
-  scatter3(d.velocity_bias, seg, cross(m.w, ju) + cross(m.u, jw), 3);
+  const V3 cw = cross(m.w, jw), cu = cross(m.w, ju) + cross(m.u, jw);
+  scatter3(d.velocity_bias, seg, cw, 0);
+  scatter3(d.velocity_bias, seg, cu, 3);
+  store3(packs.velocity_bias, cw);
+  store3(packs.velocity_bias + 3, cu);
   scatter3(d.angular_velocity, seg, times(m.rotation, m.w));
   scatter3(d.velocity, seg, times(m.rotation, m.u));
   return m;
@@ -152,6 +164,8 @@ void limb_kinematics(const OccupantModel& model, OccupantData& d) {
     Mat6& s = d.motion_subspace[i];
     s.block<3, 3>(0, 0).setIdentity();
     s.block<3, 3>(3, 0) = skew(g.in_child);  // rotation about the joint centre b: v = b x w
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k) d.limb_packs[0].subspace_lower[3 * c + k][l] = s(3 + k, c);
   }
   const M3 e = quat_rotation(load_pack<Pack4>(quat[0]), load_pack<Pack4>(quat[1]), load_pack<Pack4>(quat[2]),
                              load_pack<Pack4>(quat[3]));
@@ -162,7 +176,7 @@ void limb_kinematics(const OccupantModel& model, OccupantData& d) {
   trunk.w = gather3(d.body_velocity, par, 0);
   trunk.u = gather3(d.body_velocity, par, 3);
   const V3 bp = b.packs(), jwp = jw.packs();
-  const LimbMotion upper = limb_motion(d, sb, e, bp, ip.packs(), jwp, cross(bp, jwp), trunk);
+  const LimbMotion upper = limb_motion(d, d.limb_packs[0], sb, e, bp, ip.packs(), jwp, cross(bp, jwp), trunk);
 
   // Hinges about y: E = [c 0 s; 0 1 0; -s 0 c] (set_hinge_rotation, stored lane by lane: a pack store
   // of its zeros is a register vmovq that valgrind 3.19 cannot decode), S = [e_y; b x e_y].
@@ -177,6 +191,7 @@ void limb_kinematics(const OccupantModel& model, OccupantData& d) {
     s.col(0).head<3>() = ey;
     s.col(0).tail<3>() = g.in_child.cross(ey);
     const double qd = d.v[L.v_index];
+    for (int k = 0; k < 3; ++k) d.limb_packs[1].subspace_lower[k][l] = s(3 + k, 0);
     for (int k = 0; k < 3; ++k) {
       bh.c[k][l] = g.in_child[k];
       iph.c[k][l] = g.in_parent[k];
@@ -190,7 +205,7 @@ void limb_kinematics(const OccupantModel& model, OccupantData& d) {
   eh.a[0][0] = cs, eh.a[0][1] = zero, eh.a[0][2] = sn;
   eh.a[1][0] = zero, eh.a[1][1] = one, eh.a[1][2] = zero;
   eh.a[2][0] = -sn, eh.a[2][1] = zero, eh.a[2][2] = cs;
-  limb_motion(d, sh, eh, bh.packs(), iph.packs(), jwh.packs(), juh.packs(), upper);
+  limb_motion(d, d.limb_packs[1], sh, eh, bh.packs(), iph.packs(), jwh.packs(), juh.packs(), upper);
 }
 
 }  // namespace

@@ -77,6 +77,24 @@ inline void scatter_m3(std::array<Mat3, N>& x, const Segments& s, const M3& m) {
     for (int r = 0; r < 3; ++r) scatter(x, s, r + 3 * c, m.a[r][c]);
 }
 
+// Packs kept in OccupantData::limb_packs ([pack][lane] doubles).
+inline Pack4 load(const double (&x)[4]) { return pack4::load_pack<Pack4>(x); }
+inline V3 load3(const double (*x)[4]) { return {{load(x[0]), load(x[1]), load(x[2])}}; }
+inline M3 load_m3(const double (*x)[4]) {
+  M3 m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m.a[r][c] = load(x[3 * r + c]);
+  return m;
+}
+inline void store(double (&x)[4], const Pack4& v) { pack4::store_pack(x, v); }
+inline void store3(double (*x)[4], const V3& v) {
+  for (int k = 0; k < 3; ++k) store(x[k], v.c[k]);
+}
+inline void store_m3(double (*x)[4], const M3& m) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) store(x[3 * r + c], m.a[r][c]);
+}
+
 inline V3 operator*(const Pack4& a, const V3& b) { return {{a * b.c[0], a * b.c[1], a * b.c[2]}}; }
 inline V3 operator+(const V3& a, const V3& b) { return {{a.c[0] + b.c[0], a.c[1] + b.c[1], a.c[2] + b.c[2]}}; }
 inline V3 operator-(const V3& a, const V3& b) { return {{a.c[0] - b.c[0], a.c[1] - b.c[1], a.c[2] - b.c[2]}}; }

@@ -24,6 +24,20 @@ struct JointReaction {
   Vec3 moment = Vec3::Zero();
 };
 
+// The limbs' kinematics once more, four segments a pack (one group: the upper arms and thighs,
+// lanes4::kLimbBalls; the other: the forearms and lower legs, kLimbHinges), as the packed RNEA
+// loads them: the same values as the per-segment arrays, without a gather per pack. [pack][lane];
+// a 3 x 3 matrix's packs row by row (row * 3 + column), S's lower rows column by column.
+struct LimbKinematicsPacks {
+  double rotation[9][4];
+  double joint_rotation[9][4];
+  double joint_offset[3][4];
+  double body_velocity[6][4];
+  double velocity_bias[6][4];
+  double subspace_lower[9][4];  // rows 3..5 of S's columns 0..nv-1 (hinges: column 0 only)
+  double in_child[3][4];        // the joint centre b from the segment CoM (the model's)
+};
+
 struct OccupantData {
   // ---- state (the integrator owns these) -----------------------------------------------------
   // q: [0..2] pelvis CoM position, world, m; [3..6] pelvis orientation quaternion (w, x, y, z),
@@ -45,6 +59,7 @@ struct OccupantData {
   std::array<Vec6, kNumSegments> body_velocity{};     // spatial velocity, body axes
   std::array<Vec6, kNumSegments> velocity_bias{};     // velocity-product acceleration c_i, body axes
   std::array<Mat6, kNumSegments> motion_subspace{};   // S_i, first nv columns used, body axes
+  std::array<LimbKinematicsPacks, 2> limb_packs{};    // the limbs' of the above, packed (balls, hinges)
 
   // ---- external loads (cleared by clear_external_wrenches; contacts and belts add to them) ------
   std::array<Vec3, kNumSegments> external_force{};    // world axes, N
