@@ -164,8 +164,6 @@ void limb_kinematics(const OccupantModel& model, OccupantData& d) {
     Mat6& s = d.motion_subspace[i];
     s.block<3, 3>(0, 0).setIdentity();
     s.block<3, 3>(3, 0) = skew(g.in_child);  // rotation about the joint centre b: v = b x w
-    for (int c = 0; c < 3; ++c)
-      for (int k = 0; k < 3; ++k) d.limb_packs[0].subspace_lower[3 * c + k][l] = s(3 + k, c);
   }
   const M3 e = quat_rotation(load_pack<Pack4>(quat[0]), load_pack<Pack4>(quat[1]), load_pack<Pack4>(quat[2]),
                              load_pack<Pack4>(quat[3]));
@@ -176,6 +174,15 @@ void limb_kinematics(const OccupantModel& model, OccupantData& d) {
   trunk.w = gather3(d.body_velocity, par, 0);
   trunk.u = gather3(d.body_velocity, par, 3);
   const V3 bp = b.packs(), jwp = jw.packs();
+  const Pack4 zero = pack4::broadcast(0.0), one = pack4::broadcast(1.0);
+  {
+    // S's lower rows packed: skew(b)'s columns (0, bz, -by), (-bz, 0, bx), (by, -bx, 0), the
+    // same +0 and negations as skew's entries.
+    double (*sl)[4] = d.limb_packs[0].subspace_lower;
+    store(sl[0], zero), store(sl[1], bp.c[2]), store(sl[2], -bp.c[1]);
+    store(sl[3], -bp.c[2]), store(sl[4], zero), store(sl[5], bp.c[0]);
+    store(sl[6], bp.c[1]), store(sl[7], -bp.c[0]), store(sl[8], zero);
+  }
   const LimbMotion upper = limb_motion(d, d.limb_packs[0], sb, e, bp, ip.packs(), jwp, cross(bp, jwp), trunk);
 
   // Hinges about y: E = [c 0 s; 0 1 0; -s 0 c] (set_hinge_rotation, stored lane by lane: a pack store
@@ -191,7 +198,6 @@ void limb_kinematics(const OccupantModel& model, OccupantData& d) {
     s.col(0).head<3>() = ey;
     s.col(0).tail<3>() = g.in_child.cross(ey);
     const double qd = d.v[L.v_index];
-    for (int k = 0; k < 3; ++k) d.limb_packs[1].subspace_lower[k][l] = s(3 + k, 0);
     for (int k = 0; k < 3; ++k) {
       bh.c[k][l] = g.in_child[k];
       iph.c[k][l] = g.in_parent[k];
@@ -200,12 +206,13 @@ void limb_kinematics(const OccupantModel& model, OccupantData& d) {
     }
   }
   const Pack4 cs = load_pack<Pack4>(hcos), sn = load_pack<Pack4>(hsin);
+  const V3 bhp = bh.packs();
+  store3(d.limb_packs[1].subspace_lower, cross(bhp, V3{{zero, one, zero}}));  // b x e_y, as Eigen's cross
   M3 eh;
-  const Pack4 zero = pack4::broadcast(0.0), one = pack4::broadcast(1.0);
   eh.a[0][0] = cs, eh.a[0][1] = zero, eh.a[0][2] = sn;
   eh.a[1][0] = zero, eh.a[1][1] = one, eh.a[1][2] = zero;
   eh.a[2][0] = -sn, eh.a[2][1] = zero, eh.a[2][2] = cs;
-  limb_motion(d, d.limb_packs[1], sh, eh, bh.packs(), iph.packs(), jwh.packs(), juh.packs(), upper);
+  limb_motion(d, d.limb_packs[1], sh, eh, bhp, iph.packs(), jwh.packs(), juh.packs(), upper);
 }
 
 }  // namespace
