@@ -26,11 +26,62 @@ struct Columns {
   const double* r;
 };
 
+// The centres c_j = p + R o of the ns surfaces from their segments' motions, to columns x, y, z,
+// and the box [lo, hi] that holds every bounding sphere (radius r_j). For the tests only: the
+// sums may associate otherwise than surface_centre's (a few ulps, well inside kMargin); the exact
+// centres are computed for the candidates. With AVX one surface per instruction: the three
+// components in four lanes (masked loads: lane 3 reads nothing and is 0).
+void surface_centres(const ContactSurface* surfaces, std::size_t ns, const RigidMotion* segments, const double* r,
+                     double* __restrict x, double* __restrict y, double* __restrict z, Vec3& lo, Vec3& hi) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+#if defined(__AVX__)
+  const __m256i three = _mm256_setr_epi64x(-1, -1, -1, 0);
+  __m256d low = _mm256_set1_pd(kInf), high = _mm256_set1_pd(-kInf);
+  for (std::size_t j = 0; j < ns; ++j) {
+    const ContactSurface& s = surfaces[j];
+    const RigidMotion& g = segments[static_cast<std::size_t>(s.segment)];
+    const double* rot = g.rotation.data();  // column-major
+    __m256d c = _mm256_maskload_pd(g.position.data(), three);
+    c = _mm256_add_pd(c, _mm256_mul_pd(_mm256_maskload_pd(rot, three), _mm256_broadcast_sd(&s.offset.x())));
+    c = _mm256_add_pd(c, _mm256_mul_pd(_mm256_maskload_pd(rot + 3, three), _mm256_broadcast_sd(&s.offset.y())));
+    c = _mm256_add_pd(c, _mm256_mul_pd(_mm256_maskload_pd(rot + 6, three), _mm256_broadcast_sd(&s.offset.z())));
+    const __m128d xy = _mm256_castpd256_pd128(c);
+    _mm_storel_pd(x + j, xy);
+    _mm_storeh_pd(y + j, xy);
+    _mm_store_sd(z + j, _mm256_extractf128_pd(c, 1));
+    const __m256d rj = _mm256_broadcast_sd(r + j);
+    low = _mm256_min_pd(low, _mm256_sub_pd(c, rj));
+    high = _mm256_max_pd(high, _mm256_add_pd(c, rj));
+  }
+  alignas(32) double l[4], h[4];
+  _mm256_store_pd(l, low);
+  _mm256_store_pd(h, high);
+  lo = Vec3(l[0], l[1], l[2]);
+  hi = Vec3(h[0], h[1], h[2]);
+#else
+  lo = Vec3::Constant(kInf);
+  hi = Vec3::Constant(-kInf);
+  for (std::size_t j = 0; j < ns; ++j) {
+    const ContactSurface& s = surfaces[j];
+    const RigidMotion& g = segments[static_cast<std::size_t>(s.segment)];
+    const Vec3 c = g.position + g.rotation * s.offset;
+    x[j] = c.x();
+    y[j] = c.y();
+    z[j] = c.z();
+    const Vec3 rj = Vec3::Constant(r[j]);
+    lo = lo.cwiseMin(c - rj);
+    hi = hi.cwiseMax(c + rj);
+  }
+#endif
+}
+
 // row[j] = n.c_j - h - r_j: each surface's bounding-sphere clearance from one plane (vectorised:
 // the restrict-qualified pointers spare the compiler its aliasing checks). Spheres, not the
 // surfaces' world boxes |R| a: in the sled case (3 planes, most surfaces far from all of them)
 // the boxes cost more per evaluation (a 3 x 3 product per surface) than the few extra candidates
 // they would reject, which the bounding-ellipsoid test (surely_apart) rejects next anyway.
+// Both row loops are given the padded column length (padded_surface_count, a multiple of four):
+// the compiler's vector loops then leave no scalar tail for the sled's 23 surfaces.
 void row_clearances(const Vec3& n, double h, const Columns& c, std::size_t ns, double* __restrict row) {
   const double* __restrict x = c.x;
   const double* __restrict y = c.y;
@@ -82,22 +133,15 @@ std::size_t compact_candidates(const double* row, std::size_t ns, std::uint32_t*
 std::size_t find_candidate_pairs(const ContactModel& m, ContactState& s, double t, const ContactInputs& in, bool all_planes) {
   using namespace contact_broad_phase;
   const std::size_t ns = m.surfaces.size();
+  const std::size_t padded = padded_surface_count(ns);  // the row loops' length: no scalar tails
   double* x = s.surface_x.data();
   double* y = s.surface_y.data();
   double* z = s.surface_z.data();
   const double* radius = s.surface_radius.data();
-  // Surface centres, and the box that holds every surface's bounding sphere.
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
-  for (std::size_t j = 0; j < ns; ++j) {
-    const Vec3& c = in.surfaces[j].position;
-    x[j] = c.x();
-    y[j] = c.y();
-    z[j] = c.z();
-    const Vec3 r = Vec3::Constant(radius[j]);
-    lo = lo.cwiseMin(c - r);
-    hi = hi.cwiseMax(c + r);
-  }
+  // Surface centres from the segments' motions, and the box that holds every surface's bounding
+  // sphere.
+  Vec3 lo, hi;
+  surface_centres(m.surfaces.data(), ns, in.segments.data(), radius, x, y, z, lo, hi);
   const Vec3 box_centre = 0.5 * (lo + hi), box_half = 0.5 * (hi - lo);
   const Columns xyzr{x, y, z, radius};
   double* row = s.cell_test.data();
@@ -117,7 +161,7 @@ std::size_t find_candidate_pairs(const ContactModel& m, ContactState& s, double 
     // The whole occupant clear of the plane: the box's support along -n is |n|.half.
     if (n.dot(box_centre) - h - n.cwiseAbs().dot(box_half) > kMargin) continue;
     // Per surface: the clearance n.(c - q) - R_bound of its bounding sphere.
-    row_clearances(n, h + kMargin, xyzr, ns, row);
+    row_clearances(n, h + kMargin, xyzr, padded, row);
     if (plane.plane.bounded && !all_planes) {
       // Evaluation only (a commit records the geometry of every crossing pair, beyond the edges
       // too): a bounding sphere wholly beyond an edge, |u.(c - q)| > half_u + R_bound, cannot
@@ -126,12 +170,12 @@ std::size_t find_candidate_pairs(const ContactModel& m, ContactState& s, double 
       const Vec3 u = f.rotation * local.axis_u, v = f.rotation * local.axis_v;
       const double hu = u.dot(f.position) + local.axis_u.dot(local.point);
       const double hv = v.dot(f.position) + local.axis_v.dot(local.point);
-      row_edge_clearances(u, hu, local.half_u + kMargin, v, hv, local.half_v + kMargin, xyzr, ns, row);
+      row_edge_clearances(u, hu, local.half_u + kMargin, v, hv, local.half_v + kMargin, xyzr, padded, row);
     }
     // Compaction of the candidate surfaces (most are far from most planes), then their pairs
     // with this plane.
     std::uint32_t* near = s.candidate_surfaces.data();
-    const std::size_t count = compact_candidates(row, ns, near);
+    const std::size_t count = compact_candidates(row, padded, near);
     const std::uint32_t* begin = s.cell_pair_begin.data() + i * ns;
     for (std::size_t c = 0; c < count; ++c)
       for (std::uint32_t e = begin[near[c]]; e < begin[near[c] + 1]; ++e) list[candidates++] = s.cell_pairs[e];

@@ -6,38 +6,16 @@
 
 #include "contact/contact_broad_phase.hpp"
 #include "contact/contact_events.hpp"
+#include "contact/surface_motion.hpp"
 
 namespace seatsim {
 
 void compute_surface_motions(const ContactModel& m, std::span<const RigidMotion> segments, std::span<RigidMotion> surfaces) {
   assert(surfaces.size() >= m.surfaces.size());
-  // Local bounds and pointers: the stores through `out` could otherwise alias the model's vector.
-  const ContactSurface* model_surfaces = m.surfaces.data();
-  const std::size_t count = m.surfaces.size();
-  const RigidMotion* seg_motion = segments.data();
-  RigidMotion* out_motion = surfaces.data();
-  for (std::size_t i = 0; i < count; ++i) {
-    const ContactSurface& s = model_surfaces[i];
-    const RigidMotion& seg = seg_motion[static_cast<std::size_t>(s.segment)];
-    const Mat3& r = seg.rotation;
-    RigidMotion& out = out_motion[i];
-    // z = R 0: component i is the sum of the signed zeros R(i,k) * 0, -0 only when all three are
-    // (IEEE 754, round to nearest), whatever the order of the sum. Exact for a finite R; a
-    // non-finite entry (a diverged state) makes its row NaN.
-    const Vec3 z = (r.col(0) * 0.0 + r.col(1) * 0.0) + r.col(2) * 0.0;
-    // p + R o, bit for bit: with a zero offset R o is z.
-    out.position = seg.position + (s.zero_offset ? z : Vec3(r * s.offset));
-    if (s.identity_orientation) {
-      // (R I)(i,j) sums R(i,j) and two signed zeros R(i,k) * 0: R(i,j) unless it is zero, and then
-      // -0 only when all of row i are; that is R(i,j) + z(i), bit for bit (every built-in surface).
-      out.rotation.col(0) = r.col(0) + z;
-      out.rotation.col(1) = r.col(1) + z;
-      out.rotation.col(2) = r.col(2) + z;
-    } else {
-      out.rotation = r * s.orientation;
-    }
-    out.velocity = point_velocity(seg, out.position);
-    out.angular_velocity = seg.angular_velocity;
+  for (std::size_t i = 0; i < m.surfaces.size(); ++i) {
+    const ContactSurface& s = m.surfaces[i];
+    const RigidMotion& seg = segments[static_cast<std::size_t>(s.segment)];
+    complete_surface_motion(s, seg, surface_centre(s, seg), surfaces[i]);
   }
 }
 
@@ -60,7 +38,7 @@ PairGeometry compute_pair_result(const ContactModel& m, ContactState& s, std::si
   const ContactSurface& surface = m.surfaces[static_cast<std::size_t>(p.surface)];
   const ContactPlane& plane = m.planes[static_cast<std::size_t>(p.plane)];
   const Plane& w = s.world_planes[static_cast<std::size_t>(p.plane)];
-  const RigidMotion& body = in.surfaces[static_cast<std::size_t>(p.surface)];
+  const RigidMotion& body = s.surface_motion[static_cast<std::size_t>(p.surface)];
   // Exact depth and deepest point (same geometry as compute_plane_penetration, without the
   // result struct); then bounds, and the velocities only for pairs really in contact.
   Vec3 deepest;
@@ -109,8 +87,9 @@ PairGeometry compute_pair_result(const ContactModel& m, ContactState& s, std::si
 // written. `commit`: also measures undeployed planes and stores every pair's geometry in
 // s.geometry (for the side bookkeeping of commit_contacts).
 void compute_pair_results(const ContactModel& m, ContactState& s, double t, const ContactInputs& in, bool commit) {
-  assert(in.surfaces.size() >= m.surfaces.size() && in.segments.size() >= static_cast<std::size_t>(m.segment_count));
+  assert(in.segments.size() >= static_cast<std::size_t>(m.segment_count));
   for (std::size_t i = 0; i < s.touching_count; ++i) s.results[s.touching[i]].in_contact = false;
+  std::fill(s.surface_ready.begin(), s.surface_ready.end(), std::uint8_t{0});
   s.touching_count = 0;
   if (commit) std::fill(s.geometry.begin(), s.geometry.end(), std::uint8_t{kClear});
   // The candidates, grouped by plane; the narrow phase on the short list, in place.
@@ -136,8 +115,15 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
     }
     // The exact depth only for pairs that may touch: not surely in front of the plane, nor (in an
     // evaluation; a commit records every crossing pair's geometry) wholly beyond an edge.
+    // The surface's full motion, once per evaluation, for the surfaces that have candidates.
     const auto sf = static_cast<std::size_t>(m.pairs[k].surface);
-    if (surely_apart(s.world_planes[pl], in.surfaces[sf], s.surface_form_axes2[sf], !commit)) continue;
+    if (!s.surface_ready[sf]) {
+      const ContactSurface& surface = m.surfaces[sf];
+      const RigidMotion& seg = in.segments[static_cast<std::size_t>(surface.segment)];
+      complete_surface_motion(surface, seg, surface_centre(surface, seg), s.surface_motion[sf]);
+      s.surface_ready[sf] = 1;
+    }
+    if (surely_apart(s.world_planes[pl], s.surface_motion[sf], s.surface_form_axes2[sf], !commit)) continue;
     const PairGeometry g = compute_pair_result(m, s, k, t, in);
     if (commit) s.geometry[k] = g;
     if (s.results[k].in_contact) list[s.touching_count++] = k;

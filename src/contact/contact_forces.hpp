@@ -11,12 +11,13 @@ namespace seatsim {
 
 struct ContactInputs {
   std::span<const RigidMotion> segments;       // per segment: CoM position, rotation, velocities (world)
-  std::span<const RigidMotion> surfaces;       // per surface: centre pose and velocities (compute_surface_motions)
   std::span<const RigidMotion> frames;         // plane-carrying frames (aircraft, seat, ...), world
   std::span<const Vec3> reference_points = {}; // world points for ForceApplication::reference_point
 };
 
-// World pose and velocities of every surface from its segment's motion (rigid attachment).
+// World pose and velocities of every surface from its segment's motion (rigid attachment). The
+// evaluations derive them from ContactInputs::segments themselves, the centres of all surfaces and
+// the rest only for the surfaces near a plane (surface_motion.hpp); this is the same for all.
 void compute_surface_motions(const ContactModel&, std::span<const RigidMotion> segments, std::span<RigidMotion> surfaces);
 
 // Evaluates every pair at time t (s) and adds nothing to the hysteresis: fills state.results and

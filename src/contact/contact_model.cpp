@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace seatsim {
@@ -131,15 +132,18 @@ ContactState make_contact_state(const ContactModel& m) {
   for (std::size_t i = 0; i < m.planes.size(); ++i) s.plane_local_offset[i] = m.planes[i].plane.normal.dot(m.planes[i].plane.point);
   s.plane_ready.assign(m.planes.size(), 0);
   s.plane_was_active.assign(m.planes.size(), 0);
-  s.surface_x.assign(m.surfaces.size(), 0.0);
-  s.surface_y.assign(m.surfaces.size(), 0.0);
-  s.surface_z.assign(m.surfaces.size(), 0.0);
-  s.surface_radius.resize(m.surfaces.size());
+  const std::size_t padded = padded_surface_count(m.surfaces.size());
+  s.surface_x.assign(padded, 0.0);
+  s.surface_y.assign(padded, 0.0);
+  s.surface_z.assign(padded, 0.0);
+  s.surface_radius.assign(padded, -std::numeric_limits<double>::infinity());
   for (std::size_t j = 0; j < m.surfaces.size(); ++j) s.surface_radius[j] = m.surfaces[j].bounding_radius;
+  s.surface_motion.assign(m.surfaces.size(), RigidMotion{});
+  s.surface_ready.assign(m.surfaces.size(), 0);
   s.surface_form_axes2.resize(m.surfaces.size());
   for (std::size_t j = 0; j < m.surfaces.size(); ++j) s.surface_form_axes2[j] = bounding_ellipsoid_axes2(m.surfaces[j].shape);
-  s.cell_test.assign(m.surfaces.size(), 0.0);
-  s.candidate_surfaces.assign(m.surfaces.size(), 0);
+  s.cell_test.assign(padded, 0.0);
+  s.candidate_surfaces.assign(padded, 0);
   // The pairs of each plane x surface cell (counting sort: ascending pair index within a cell).
   const std::size_t ns = m.surfaces.size();
   const auto cell = [&](const ContactPair& p) {

@@ -120,6 +120,11 @@ enum class PairSide : std::uint8_t {
   behind,   // penetrating, but it began outside the bounds or before the plane was deployed
 };
 
+// The length of the broad phase's per-surface columns: the surface count rounded up to a multiple
+// of four (whole vectors). The padding entries are no surface: centre 0, radius -inf, so that
+// every test finds them clear of every plane.
+constexpr std::size_t padded_surface_count(std::size_t surfaces) { return (surfaces + 3) / 4 * 4; }
+
 struct ContactState {
   // commit_contacts: the hysteresis of each pair's element (model.pairs order).
   std::vector<ForceDeflectionState> elements;
@@ -137,11 +142,14 @@ struct ContactState {
   std::vector<std::uint8_t> plane_ready;       // (planes) world_planes[i] is current
   std::vector<std::uint8_t> plane_was_active;  // (planes) active at the last accepted step
   std::vector<std::uint8_t> geometry;          // (pairs) PairGeometry of the last commit evaluation
-  std::vector<double> surface_x, surface_y, surface_z;  // (surfaces) centres, world, m
-  std::vector<double> surface_radius;          // (surfaces) bounding radii, m: copied from the model
+  // (padded: padded_surface_count entries) centres, world, m: the broad phase's, to a few ulps
+  std::vector<double> surface_x, surface_y, surface_z;
+  std::vector<double> surface_radius;          // (padded) bounding radii, m: copied from the model
+  std::vector<RigidMotion> surface_motion;     // (surfaces) full motions, of the candidates' surfaces only:
+  std::vector<std::uint8_t> surface_ready;     // (surfaces) surface_motion[j] is of this evaluation
   std::vector<Vec3> surface_form_axes2;        // (surfaces) bounding_ellipsoid_axes2, m^2: from the model
-  std::vector<double> cell_test;               // (surfaces) per plane: clearance of the bounding sphere - margin, m; < 0: candidate
-  std::vector<std::uint32_t> candidate_surfaces;  // (surfaces) per plane: the surfaces with cell_test < 0
+  std::vector<double> cell_test;               // (padded) per plane: clearance of the bounding sphere - margin, m; < 0: candidate
+  std::vector<std::uint32_t> candidate_surfaces;  // (padded) per plane: the surfaces with cell_test < 0
   std::vector<std::uint32_t> cell_pair_begin;  // (planes x surfaces + 1) the pairs of cell i * surfaces + j:
   std::vector<std::uint32_t> cell_pairs;       // (pairs) cell_pairs[cell_pair_begin[c] .. cell_pair_begin[c + 1]), ascending
   std::vector<std::uint32_t> touching;         // indices of the pairs in contact at the last evaluation

@@ -198,15 +198,14 @@ void assemble_seat_load(const Model& m, SimData& d) {
   }
 }
 
-// The cushion and belt forces again with the occupant frozen at the accepted state (segment and
-// surface motions of the accept evaluation) and the seat at the interface in sd: the pan and back
+// The cushion and belt forces again with the occupant frozen at the accepted state (segment
+// motions of the accept evaluation) and the seat at the interface in sd: the pan and back
 // frames, the contacts, the seat anchors and the belts. Their committed states are not changed
 // (evaluate_contacts and compute_restraint_forces are pure); the next evaluation redoes all this.
 void reevaluate_occupant_loads(const Model& m, SimData& d, double t) {
   compute_seat_frames(m, d, d.seat.stroke, d.seat.stroke_rate);
   ContactInputs in;
   in.segments = d.segment_motion;
-  in.surfaces = d.surface_motion;
   in.frames = d.frames;
   in.reference_points = d.reference_points;
   evaluate_contacts(m.contact, d.contact, t, in, d.contact_wrench);

@@ -54,7 +54,9 @@ struct SimData {
   // ---- compute_kinematics (occupant) -----------------------------------------------------------
   OccupantData occupant;
   std::array<RigidMotion, kNumSegments> segment_motion{};  // world
-  std::vector<RigidMotion> surface_motion;                // (contact surfaces), sized once
+  // Not filled: evaluate_contacts derives the surfaces' motions from segment_motion itself
+  // (ContactState::surface_motion, only near a plane). Left for run.cpp, which still sizes it.
+  std::vector<RigidMotion> surface_motion;
   std::array<Vec3, 1> reference_points{};                 // [0] midpoint of the hip joints, world
   // ---- evaluate_contacts ---------------------------------------------------------------------
   ContactState contact;

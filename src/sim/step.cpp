@@ -52,15 +52,13 @@ void compute_occupant_kinematics(const Model& m, SimData& d, const SimState& y) 
 ContactInputs contact_inputs(SimData& d) {
   ContactInputs in;
   in.segments = d.segment_motion;
-  in.surfaces = d.surface_motion;
   in.frames = d.frames;
   in.reference_points = d.reference_points;
   return in;
 }
 
-// 3. Cushions, floor and cabin (contact/).
+// 3. Cushions, floor and cabin (contact/; the surfaces' motions from the segments' there).
 void compute_contact_forces(const Model& m, SimData& d, double t) {
-  compute_surface_motions(m.contact, d.segment_motion, d.surface_motion);
   evaluate_contacts(m.contact, d.contact, t, contact_inputs(d), d.contact_wrench);
 }
 

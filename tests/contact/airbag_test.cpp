@@ -40,7 +40,7 @@ Throw throw_ball(double trigger_time, double speed = kSpeed) {
   add_inflatable_restraint(m, bag, ball);
   check_contact_model(m);
   ContactState s = make_contact_state(m);
-  std::array<RigidMotion, 1> seg{}, surf{}, frames{};
+  std::array<RigidMotion, 1> seg{}, frames{};
   std::array<SegmentWrench, 1> w{};
   seg[0].position = Vec3(-0.1 - kRadius, 0, 0);
   seg[0].velocity = Vec3(speed, 0, 0);
@@ -48,16 +48,14 @@ Throw throw_ball(double trigger_time, double speed = kSpeed) {
   const double dt = 2e-6;
   for (int i = 0; i < 200000 && seg[0].position.x() < 0.5; ++i) {
     const double t = i * dt;
-    compute_surface_motions(m, seg, surf);
-    evaluate_contacts(m, s, t, {seg, surf, frames, {}}, w);
+    evaluate_contacts(m, s, t, {seg, frames, {}}, w);
     const double f = -w[0].force.x();
     if (f > 0.0 && out.first_force_time < 0.0) out.first_force_time = t;
     out.peak_force = std::max(out.peak_force, f);
     out.peak_depth = std::max(out.peak_depth, seg[0].position.x() + kRadius);
     seg[0].velocity += dt * w[0].force / kMass;
     seg[0].position += dt * seg[0].velocity;
-    compute_surface_motions(m, seg, surf);
-    commit_contacts(m, s, t + dt, {seg, surf, frames, {}});
+    commit_contacts(m, s, t + dt, {seg, frames, {}});
     if (seg[0].position.x() < -0.1 - kRadius) break;  // back where it started: rebounded
   }
   out.exit_speed = -seg[0].velocity.x();

@@ -36,13 +36,12 @@ DropResult drop_ball(const ForceDeflectionCurve& curve, double m, double v0, dou
   check_contact_model(model);
   ContactState state = make_contact_state(model);
 
-  std::array<RigidMotion, 1> seg{}, surf{}, frames{};
+  std::array<RigidMotion, 1> seg{}, frames{};
   std::array<SegmentWrench, 1> w{};
   auto accel = [&](double z, double v) {
     seg[0].position = Vec3(0, 0, z);
     seg[0].velocity = Vec3(0, 0, v);
-    compute_surface_motions(model, seg, surf);
-    evaluate_contacts(model, state, 0.0, {seg, surf, frames}, w);
+    evaluate_contacts(model, state, 0.0, {seg, frames}, w);
     return w[0].force.z() / m;
   };
   double z = 0.0501, v = -v0, t = 0.0;
@@ -57,8 +56,7 @@ DropResult drop_ball(const ForceDeflectionCurve& curve, double m, double v0, dou
     t += dt;
     seg[0].position = Vec3(0, 0, z);
     seg[0].velocity = Vec3(0, 0, v);
-    compute_surface_motions(model, seg, surf);
-    commit_contacts(model, state, t, {seg, surf, frames});
+    commit_contacts(model, state, t, {seg, frames});
     r.peak_force = std::max(r.peak_force, state.results[0].in_contact ? state.results[0].normal_force : 0.0);
     r.max_penetration = std::max(r.max_penetration, 0.05 - z);
     if (z > 0.0502 && v > 0.0) break;  // separated and clear of the cushion

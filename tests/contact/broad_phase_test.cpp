@@ -45,7 +45,7 @@ struct Scene {
   std::array<RigidMotion, kSurfaces> surfaces{};
   std::array<RigidMotion, 2> frames{};
   std::array<SegmentWrench, kSegments> wrenches{};
-  ContactInputs inputs() const { return {segments, surfaces, frames, {}}; }
+  ContactInputs inputs() const { return {segments, frames, {}}; }
 };
 
 // Random surfaces on three segments, six planes (half of them bounded; planes 4 and 5 often far
@@ -233,7 +233,7 @@ TEST(BroadPhase, GrazingContactsAreFound) {
     compute_surface_motions(m, segments, surfaces);
     std::array<RigidMotion, 1> frames{};
     std::array<SegmentWrench, 1> wrenches{};
-    evaluate_contacts(m, state, 0.0, {segments, surfaces, frames, {}}, wrenches);
+    evaluate_contacts(m, state, 0.0, {segments, frames, {}}, wrenches);
     ASSERT_EQ(state.results[0].in_contact, inside) << "trial " << trial;
     if (inside) {
       EXPECT_NEAR(state.results[0].penetration, 1e-9, 1e-12);

@@ -22,14 +22,10 @@ constexpr ForceDeflectionCurve kLinear{{0.01, 0.02, 0.03}, {1000.0, 2000.0, 3000
 struct Rig {
   ContactModel model;
   std::array<RigidMotion, 2> segments{};
-  std::array<RigidMotion, 4> surfaces{};
   std::array<RigidMotion, 2> frames{};
   std::array<Vec3, 1> refs{Vec3::Zero()};
   std::array<SegmentWrench, 2> wrenches{};
-  ContactInputs inputs() {
-    compute_surface_motions(model, segments, surfaces);
-    return {segments, surfaces, frames, refs};
-  }
+  ContactInputs inputs() { return {segments, frames, refs}; }
 };
 
 // One segment at the origin carrying a 50 mm sphere 0.1 m ahead (+x) of its CoM; floor z = h.

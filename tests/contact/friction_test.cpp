@@ -48,14 +48,13 @@ struct Motion {
 
 // Integrates for `duration` s with step dt and returns the final position/velocity.
 Motion run(Slope& s, Motion y, double duration, double dt) {
-  std::array<RigidMotion, 1> seg{}, surf{}, frames{};
+  std::array<RigidMotion, 1> seg{}, frames{};
   std::array<SegmentWrench, 1> w{};
   const Vec3 g(0.0, 0.0, -kStandardGravity);
   auto accel = [&](const Vec3& x, const Vec3& v) {
     seg[0].position = x;
     seg[0].velocity = v;
-    compute_surface_motions(s.model, seg, surf);
-    evaluate_contacts(s.model, s.state, 0.0, {seg, surf, frames}, w);
+    evaluate_contacts(s.model, s.state, 0.0, {seg, frames}, w);
     return Vec3(w[0].force / s.mass + g);
   };
   for (double t = 0.0; t < duration; t += dt) {
@@ -67,8 +66,7 @@ Motion run(Slope& s, Motion y, double duration, double dt) {
     y.v += dt / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
     seg[0].position = y.x;
     seg[0].velocity = y.v;
-    compute_surface_motions(s.model, seg, surf);
-    commit_contacts(s.model, s.state, t + dt, {seg, surf, frames});
+    commit_contacts(s.model, s.state, t + dt, {seg, frames});
   }
   return y;
 }

@@ -24,13 +24,9 @@ struct Rig {
   ContactModel model;
   ContactState state;
   std::array<RigidMotion, 2> segments{};
-  std::array<RigidMotion, 2> surfaces{};
   std::array<RigidMotion, 1> frames{};
   std::array<SegmentWrench, 2> wrenches{};
-  ContactInputs inputs() {
-    compute_surface_motions(model, segments, surfaces);
-    return {segments, surfaces, frames, {}};
-  }
+  ContactInputs inputs() { return {segments, frames, {}}; }
   // Accepts a step with sphere `s` at `centre` (the other where it was), then evaluates there;
   // returns the contact force on that sphere, N (world).
   Vec3 step(int s, const Vec3& centre, double t = 0.0) {
