@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "contact/contact_broad_phase.hpp"
 #include "contact/contact_events.hpp"
@@ -142,20 +144,26 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
 // deployment is behind, until it is in front again or within the bounds no deeper than the
 // padding's thickness, point 3 (compute_pair_result). An engaged pair that slides over an edge while still penetrating stays
 // engaged (it may slide back onto the face); leaving the plane's half-space resets to front.
-void update_sides(const ContactModel& m, ContactState& s, double t) {
-  for (std::size_t k = 0; k < m.pairs.size(); ++k) {
-    const auto pl = static_cast<std::size_t>(m.pairs[k].plane);
-    const bool active = t >= m.planes[pl].active_from;
-    PairSide& side = s.side[k];
-    const auto g = static_cast<PairGeometry>(s.geometry[k]);
-    if (g == kClear) side = PairSide::front;
-    else if (!active) side = PairSide::behind;
-    else if (g == kInsideBounds) {
-      if (s.results[k].in_contact) side = PairSide::engaged;
-      else if (!s.plane_was_active[pl]) s.deployed_behind[k] = 1;  // behind, and the plane just deployed
-    } else if (side == PairSide::front) side = PairSide::behind;  // crossed beyond an edge
-  }
-  for (std::size_t i = 0; i < m.planes.size(); ++i) s.plane_was_active[i] = t >= m.planes[i].active_from ? 1 : 0;
+// Reads s.plane_was_active of the last accepted step.
+void update_side(const ContactModel& m, ContactState& s, std::size_t k, double t) {
+  const auto pl = static_cast<std::size_t>(m.pairs[k].plane);
+  const bool active = t >= m.planes[pl].active_from;
+  PairSide& side = s.side[k];
+  const auto g = static_cast<PairGeometry>(s.geometry[k]);
+  if (g == kClear) side = PairSide::front;
+  else if (!active) side = PairSide::behind;
+  else if (g == kInsideBounds) {
+    if (s.results[k].in_contact) side = PairSide::engaged;
+    else if (!s.plane_was_active[pl]) s.deployed_behind[k] = 1;  // behind, and the plane just deployed
+  } else if (side == PairSide::front) side = PairSide::behind;  // crossed beyond an edge
+}
+
+// Eight pairs' geometry all kClear (0) and idle all 1.
+bool all_idle_and_clear(const std::uint8_t* geometry, const std::uint8_t* idle) {
+  std::uint64_t g = 0, i = 0;
+  std::memcpy(&g, geometry, sizeof g);
+  std::memcpy(&i, idle, sizeof i);
+  return g == 0 && i == 0x0101010101010101ULL;
 }
 
 }  // namespace
@@ -179,13 +187,26 @@ void evaluate_contacts(const ContactModel& m, ContactState& s, double t, const C
 
 void commit_contacts(const ContactModel& m, ContactState& s, double t, const ContactInputs& in) {
   compute_pair_results(m, s, t, in, true);
-  for (std::size_t k = 0; k < m.pairs.size(); ++k) {
+  const RigidMotion& aircraft = in.frames[static_cast<std::size_t>(m.aircraft_frame)];
+  const std::size_t np = m.pairs.size();
+  for (std::size_t k = 0; k < np; ++k) {
+    // A pair clear of its plane now and when last committed is at rest (element reset, no open
+    // event, side front): committing it again would leave every bit as it is (ContactState::idle).
+    // Most pairs are; eight at a time while all eight are.
+    if (k % 8 == 0 && k + 8 <= np && all_idle_and_clear(s.geometry.data() + k, s.idle.data() + k)) {
+      k += 7;
+      continue;
+    }
+    const bool clear = s.geometry[k] == kClear;
+    if (clear && s.idle[k]) continue;
     const PairResult& r = s.results[k];
     // Out of contact the element is at zero deformation (and so restarts on its loading curve).
     if (!m.pairs[k].record_only) commit_deflection(m.pairs[k].curve, s.elements[k], r.in_contact ? r.penetration : 0.0);
+    record_contact_event(m, s, k, t, aircraft);
+    update_side(m, s, k, t);
+    s.idle[k] = clear ? 1 : 0;
   }
-  record_contact_events(m, s, t, in.frames[static_cast<std::size_t>(m.aircraft_frame)]);
-  update_sides(m, s, t);
+  for (std::size_t i = 0; i < m.planes.size(); ++i) s.plane_was_active[i] = t >= m.planes[i].active_from ? 1 : 0;
 }
 
 }  // namespace seatsim

@@ -124,6 +124,7 @@ ContactState make_contact_state(const ContactModel& m) {
   s.elements.assign(m.pairs.size(), ForceDeflectionState{});
   s.side.assign(m.pairs.size(), PairSide::front);
   s.deployed_behind.assign(m.pairs.size(), 0);
+  s.idle.assign(m.pairs.size(), 1);
   s.geometry.assign(m.pairs.size(), 0);
   s.results.assign(m.pairs.size(), PairResult{});
   s.world_planes.assign(m.planes.size(), Plane{});

@@ -130,6 +130,10 @@ struct ContactState {
   std::vector<ForceDeflectionState> elements;
   // commit_contacts: the side each pair's surface came from (model.pairs order).
   std::vector<PairSide> side;
+  // commit_contacts: 1 for a pair committed clear of its plane (geometry kClear), and so at rest:
+  // element reset to zero deformation, no open event, side front. Such a pair stays so while it
+  // is clear (commit_contacts skips it). 1 in a fresh state, which is at rest.
+  std::vector<std::uint8_t> idle;
   // commit_contacts: 1 for a pair whose surface was behind its plane's face when the plane was
   // deployed (an inflatable restraint triggered with the occupant already past its face).
   std::vector<std::uint8_t> deployed_behind;
