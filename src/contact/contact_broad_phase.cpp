@@ -150,24 +150,34 @@ std::size_t find_candidate_pairs(const ContactModel& m, ContactState& s, double 
   std::size_t candidates = 0;
   for (std::size_t i = 0; i < m.planes.size(); ++i) {
     const ContactPlane& plane = m.planes[i];
-    s.plane_ready[i] = 0;
     if (t < plane.active_from && !all_planes) continue;
-    // Only the normal and offset here: n = R n_l and n.q = n.o + n_l.q_l (rotation keeps dot
-    // products); the full world plane is built for the planes that have candidates.
+    // Only the normal and offset for the box test: n = R n_l and n.q = n.o + n_l.q_l (rotation
+    // keeps dot products); the full world plane for the planes that pass it.
     const RigidMotion& f = in.frames[static_cast<std::size_t>(plane.frame)];
     const Vec3 n = f.rotation * plane.plane.normal;
-    s.plane_normal[i] = n;
     const double h = n.dot(f.position) + s.plane_local_offset[i];
     // The whole occupant clear of the plane: the box's support along -n is |n|.half.
     if (n.dot(box_centre) - h - n.cwiseAbs().dot(box_half) > kMargin) continue;
+    // The world plane for the narrow phase (its axes serve the edge test too).
+    const Plane& local = plane.plane;
+    Plane& w = s.world_planes[i];
+    w.point = f.position + f.rotation * local.point;
+    w.normal = n;
+    w.bounded = local.bounded;
+    w.half_u = local.half_u;
+    w.half_v = local.half_v;
+    if (local.bounded) {
+      w.axis_u = f.rotation * local.axis_u;
+      w.axis_v = f.rotation * local.axis_v;
+    }
     // Per surface: the clearance n.(c - q) - R_bound of its bounding sphere.
     row_clearances(n, h + kMargin, xyzr, padded, row);
-    if (plane.plane.bounded && !all_planes) {
+    if (local.bounded && !all_planes) {
       // Evaluation only (a commit records the geometry of every crossing pair, beyond the edges
       // too): a bounding sphere wholly beyond an edge, |u.(c - q)| > half_u + R_bound, cannot
       // touch. Kept branch-free as the larger of the three clearances.
-      const Plane& local = plane.plane;
-      const Vec3 u = f.rotation * local.axis_u, v = f.rotation * local.axis_v;
+      const Vec3& u = w.axis_u;
+      const Vec3& v = w.axis_v;
       const double hu = u.dot(f.position) + local.axis_u.dot(local.point);
       const double hv = v.dot(f.position) + local.axis_v.dot(local.point);
       row_edge_clearances(u, hu, local.half_u + kMargin, v, hv, local.half_v + kMargin, xyzr, padded, row);

@@ -11,8 +11,8 @@ namespace seatsim {
 
 // Writes the candidate pairs to s.touching[0 .. returned count), grouped by plane (model order of
 // the planes, ascending pair index within a plane). Conservative: every pair whose surface crosses
-// its plane's (infinite) surface, penetration_depth > 0, is a candidate. Sets s.plane_normal and
-// clears s.plane_ready for the planes measured. Planes not yet deployed at t are skipped unless
+// its plane's (infinite) surface, penetration_depth > 0, is a candidate. Builds s.world_planes
+// for the planes that pass the occupant box test. Planes not yet deployed at t are skipped unless
 // `all_planes` (commit: a surface already past a bag's face when it deploys must be known).
 std::size_t find_candidate_pairs(const ContactModel&, ContactState&, double t, const ContactInputs&, bool all_planes);
 

@@ -100,21 +100,6 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
   for (std::size_t i = 0; i < candidates; ++i) {
     const std::uint32_t k = list[i];
     const std::size_t pl = static_cast<std::size_t>(m.pairs[k].plane);
-    if (!s.plane_ready[pl]) {
-      const RigidMotion& f = in.frames[static_cast<std::size_t>(m.planes[pl].frame)];
-      const Plane& local = m.planes[pl].plane;
-      Plane& w = s.world_planes[pl];
-      w.point = f.position + f.rotation * local.point;
-      w.normal = s.plane_normal[pl];
-      w.bounded = local.bounded;
-      w.half_u = local.half_u;
-      w.half_v = local.half_v;
-      if (local.bounded) {
-        w.axis_u = f.rotation * local.axis_u;
-        w.axis_v = f.rotation * local.axis_v;
-      }
-      s.plane_ready[pl] = 1;
-    }
     // The exact depth only for pairs that may touch: not surely in front of the plane, nor (in an
     // evaluation; a commit records every crossing pair's geometry) wholly beyond an edge.
     // The surface's full motion, once per evaluation, for the surfaces that have candidates.

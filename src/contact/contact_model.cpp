@@ -128,10 +128,8 @@ ContactState make_contact_state(const ContactModel& m) {
   s.geometry.assign(m.pairs.size(), 0);
   s.results.assign(m.pairs.size(), PairResult{});
   s.world_planes.assign(m.planes.size(), Plane{});
-  s.plane_normal.assign(m.planes.size(), Vec3::UnitZ());
   s.plane_local_offset.resize(m.planes.size());
   for (std::size_t i = 0; i < m.planes.size(); ++i) s.plane_local_offset[i] = m.planes[i].plane.normal.dot(m.planes[i].plane.point);
-  s.plane_ready.assign(m.planes.size(), 0);
   s.plane_was_active.assign(m.planes.size(), 0);
   const std::size_t padded = padded_surface_count(m.surfaces.size());
   s.surface_x.assign(padded, 0.0);

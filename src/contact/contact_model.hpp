@@ -141,9 +141,7 @@ struct ContactState {
   std::vector<PairResult> results;
   // evaluate_contacts scratch (sized by make_contact_state; never resized in a step):
   std::vector<Plane> world_planes;             // (planes) the planes in world axes (those with candidates)
-  std::vector<Vec3> plane_normal;              // (planes) unit normals, world
   std::vector<double> plane_local_offset;      // (planes) n.q in the carrying frame's axes, m: from the model
-  std::vector<std::uint8_t> plane_ready;       // (planes) world_planes[i] is current
   std::vector<std::uint8_t> plane_was_active;  // (planes) active at the last accepted step
   std::vector<std::uint8_t> geometry;          // (pairs) PairGeometry of the last commit evaluation
   // (padded: padded_surface_count entries) centres, world, m: the broad phase's, to a few ulps
