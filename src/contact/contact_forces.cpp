@@ -110,8 +110,12 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
       complete_surface_motion(surface, seg, surface_centre(surface, seg), s.surface_motion[sf]);
       s.surface_ready[sf] = 1;
     }
-    if (surely_apart(s.world_planes[pl], s.surface_motion[sf], s.surface_form_axes2[sf], !commit)) continue;
+    // The test only spares the exact depth of pairs apart: a pair in contact when last measured
+    // most likely still is, and goes straight to it (either way the same result).
+    if (!s.contact_hint[k] && surely_apart(s.world_planes[pl], s.surface_motion[sf], s.surface_form_axes2[sf], !commit))
+      continue;
     const PairGeometry g = compute_pair_result(m, s, k, t, in);
+    s.contact_hint[k] = s.results[k].in_contact ? 1 : 0;
     if (commit) s.geometry[k] = g;
     if (s.results[k].in_contact) list[s.touching_count++] = k;
   }

@@ -154,6 +154,7 @@ ContactState make_contact_state(const ContactModel& m) {
   s.cell_pairs.resize(m.pairs.size());
   std::vector<std::uint32_t> next(s.cell_pair_begin.begin(), s.cell_pair_begin.end() - 1);
   for (std::size_t k = 0; k < m.pairs.size(); ++k) s.cell_pairs[next[cell(m.pairs[k])]++] = static_cast<std::uint32_t>(k);
+  s.contact_hint.assign(m.pairs.size(), 0);
   s.touching.assign(m.pairs.size(), 0);
   s.open_event.assign(m.pairs.size(), -1);
   s.events.reserve(m.event_capacity);

@@ -154,6 +154,7 @@ struct ContactState {
   std::vector<std::uint32_t> candidate_surfaces;  // (padded) per plane: the surfaces with cell_test < 0
   std::vector<std::uint32_t> cell_pair_begin;  // (planes x surfaces + 1) the pairs of cell i * surfaces + j:
   std::vector<std::uint32_t> cell_pairs;       // (pairs) cell_pairs[cell_pair_begin[c] .. cell_pair_begin[c + 1]), ascending
+  std::vector<std::uint8_t> contact_hint;      // (pairs) in contact when last measured (a hint: may be stale)
   std::vector<std::uint32_t> touching;         // indices of the pairs in contact at the last evaluation
   std::size_t touching_count = 0;
   // commit_contacts: events, and the open event of each pair (-1: none).

@@ -6,9 +6,12 @@
 // - commit_contacts skipping the pairs at rest (ContactState::idle) against the same commits
 //   processing every pair (idle cleared before each), along moving scenes with contacts that
 //   begin, end, cross edges and meet a plane deployed late;
+// - the contact hint that lets a pair in contact skip surely_apart: hints all set and all clear
+//   against the run's own, same results bit for bit;
 // - the broad phase's padded columns: surface counts 1..9 against brute force.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -211,6 +214,43 @@ TEST(LazyMotion, CommitSkippingPairsAtRestEqualsCommittingEveryPair) {
   EXPECT_GT(skipped, 10000);
   EXPECT_GT(events, 100);
   EXPECT_GT(behind, 100);
+}
+
+TEST(LazyMotion, ContactHintsChangeNoResult) {
+  using namespace lazy_motion_test;
+  std::mt19937 rng(53);
+  std::uniform_real_distribution<double> u(0.0, 6.3);
+  long touching = 0;
+  for (int scene = 0; scene < 8; ++scene) {
+    Scene s = make_scene(rng, 6 + scene);
+    const std::vector<double> phase = {u(rng), u(rng), u(rng)};
+    for (int step = 0; step < 150; ++step) {
+      const double t = 1e-3 * step;
+      pose_at(s, t, phase);
+      for (std::uint8_t hint : {std::uint8_t{0}, std::uint8_t{1}}) {
+        ContactState forced = s.state;
+        std::fill(forced.contact_hint.begin(), forced.contact_hint.end(), hint);
+        std::vector<SegmentWrench> w(kSegments);
+        evaluate_contacts(s.model, forced, t, s.inputs(), w);
+        evaluate_contacts(s.model, s.state, t, s.inputs(), s.wrenches);
+        ASSERT_EQ(forced.touching_count, s.state.touching_count);
+        for (std::size_t i = 0; i < s.state.touching_count; ++i) {
+          const std::size_t k = s.state.touching[i];
+          ASSERT_EQ(forced.touching[i], k);
+          const PairResult &a = forced.results[k], &b = s.state.results[k];
+          ASSERT_TRUE(same_bits(a.penetration, b.penetration) && same_bits(a.rate, b.rate) &&
+                      same_bits(a.normal_force, b.normal_force) && same_bits(a.friction_force, b.friction_force) &&
+                      same_bits(a.application_point, b.application_point) && same_bits(a.contact_point, b.contact_point))
+              << "scene " << scene << " step " << step << " pair " << k;
+        }
+        for (int g = 0; g < kSegments; ++g)
+          ASSERT_TRUE(same_bits(w[g].force, s.wrenches[g].force) && same_bits(w[g].moment, s.wrenches[g].moment));
+        touching += static_cast<long>(s.state.touching_count);
+      }
+      commit_contacts(s.model, s.state, t, s.inputs());
+    }
+  }
+  EXPECT_GT(touching, 1000);
 }
 
 TEST(LazyMotion, PaddedColumnsKeepEveryContactForAnySurfaceCount) {
