@@ -3,41 +3,21 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "contact/contact_broad_phase.hpp"
 #include "contact/contact_events.hpp"
+#include "contact/surface_motion.hpp"
 
 namespace seatsim {
 
 void compute_surface_motions(const ContactModel& m, std::span<const RigidMotion> segments, std::span<RigidMotion> surfaces) {
   assert(surfaces.size() >= m.surfaces.size());
-  // Local bounds and pointers: the stores through `out` could otherwise alias the model's vector.
-  const ContactSurface* model_surfaces = m.surfaces.data();
-  const std::size_t count = m.surfaces.size();
-  const RigidMotion* seg_motion = segments.data();
-  RigidMotion* out_motion = surfaces.data();
-  for (std::size_t i = 0; i < count; ++i) {
-    const ContactSurface& s = model_surfaces[i];
-    const RigidMotion& seg = seg_motion[static_cast<std::size_t>(s.segment)];
-    const Mat3& r = seg.rotation;
-    RigidMotion& out = out_motion[i];
-    // z = R 0: component i is the sum of the signed zeros R(i,k) * 0, -0 only when all three are
-    // (IEEE 754, round to nearest), whatever the order of the sum. Exact for a finite R; a
-    // non-finite entry (a diverged state) makes its row NaN.
-    const Vec3 z = (r.col(0) * 0.0 + r.col(1) * 0.0) + r.col(2) * 0.0;
-    // p + R o, bit for bit: with a zero offset R o is z.
-    out.position = seg.position + (s.zero_offset ? z : Vec3(r * s.offset));
-    if (s.identity_orientation) {
-      // (R I)(i,j) sums R(i,j) and two signed zeros R(i,k) * 0: R(i,j) unless it is zero, and then
-      // -0 only when all of row i are; that is R(i,j) + z(i), bit for bit (every built-in surface).
-      out.rotation.col(0) = r.col(0) + z;
-      out.rotation.col(1) = r.col(1) + z;
-      out.rotation.col(2) = r.col(2) + z;
-    } else {
-      out.rotation = r * s.orientation;
-    }
-    out.velocity = point_velocity(seg, out.position);
-    out.angular_velocity = seg.angular_velocity;
+  for (std::size_t i = 0; i < m.surfaces.size(); ++i) {
+    const ContactSurface& s = m.surfaces[i];
+    const RigidMotion& seg = segments[static_cast<std::size_t>(s.segment)];
+    complete_surface_motion(s, seg, surface_centre(s, seg), surfaces[i]);
   }
 }
 
@@ -60,7 +40,7 @@ PairGeometry compute_pair_result(const ContactModel& m, ContactState& s, std::si
   const ContactSurface& surface = m.surfaces[static_cast<std::size_t>(p.surface)];
   const ContactPlane& plane = m.planes[static_cast<std::size_t>(p.plane)];
   const Plane& w = s.world_planes[static_cast<std::size_t>(p.plane)];
-  const RigidMotion& body = in.surfaces[static_cast<std::size_t>(p.surface)];
+  const RigidMotion& body = s.surface_motion[static_cast<std::size_t>(p.surface)];
   // Exact depth and deepest point (same geometry as compute_plane_penetration, without the
   // result struct); then bounds, and the velocities only for pairs really in contact.
   Vec3 deepest;
@@ -109,8 +89,9 @@ PairGeometry compute_pair_result(const ContactModel& m, ContactState& s, std::si
 // written. `commit`: also measures undeployed planes and stores every pair's geometry in
 // s.geometry (for the side bookkeeping of commit_contacts).
 void compute_pair_results(const ContactModel& m, ContactState& s, double t, const ContactInputs& in, bool commit) {
-  assert(in.surfaces.size() >= m.surfaces.size() && in.segments.size() >= static_cast<std::size_t>(m.segment_count));
+  assert(in.segments.size() >= static_cast<std::size_t>(m.segment_count));
   for (std::size_t i = 0; i < s.touching_count; ++i) s.results[s.touching[i]].in_contact = false;
+  std::fill(s.surface_ready.begin(), s.surface_ready.end(), std::uint8_t{0});
   s.touching_count = 0;
   if (commit) std::fill(s.geometry.begin(), s.geometry.end(), std::uint8_t{kClear});
   // The candidates, grouped by plane; the narrow phase on the short list, in place.
@@ -119,26 +100,22 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
   for (std::size_t i = 0; i < candidates; ++i) {
     const std::uint32_t k = list[i];
     const std::size_t pl = static_cast<std::size_t>(m.pairs[k].plane);
-    if (!s.plane_ready[pl]) {
-      const RigidMotion& f = in.frames[static_cast<std::size_t>(m.planes[pl].frame)];
-      const Plane& local = m.planes[pl].plane;
-      Plane& w = s.world_planes[pl];
-      w.point = f.position + f.rotation * local.point;
-      w.normal = s.plane_normal[pl];
-      w.bounded = local.bounded;
-      w.half_u = local.half_u;
-      w.half_v = local.half_v;
-      if (local.bounded) {
-        w.axis_u = f.rotation * local.axis_u;
-        w.axis_v = f.rotation * local.axis_v;
-      }
-      s.plane_ready[pl] = 1;
-    }
     // The exact depth only for pairs that may touch: not surely in front of the plane, nor (in an
     // evaluation; a commit records every crossing pair's geometry) wholly beyond an edge.
+    // The surface's full motion, once per evaluation, for the surfaces that have candidates.
     const auto sf = static_cast<std::size_t>(m.pairs[k].surface);
-    if (surely_apart(s.world_planes[pl], in.surfaces[sf], s.surface_form_axes2[sf], !commit)) continue;
+    if (!s.surface_ready[sf]) {
+      const ContactSurface& surface = m.surfaces[sf];
+      const RigidMotion& seg = in.segments[static_cast<std::size_t>(surface.segment)];
+      complete_surface_motion(surface, seg, surface_centre(surface, seg), s.surface_motion[sf]);
+      s.surface_ready[sf] = 1;
+    }
+    // The test only spares the exact depth of pairs apart: a pair in contact when last measured
+    // most likely still is, and goes straight to it (either way the same result).
+    if (!s.contact_hint[k] && surely_apart(s.world_planes[pl], s.surface_motion[sf], s.surface_form_axes2[sf], !commit))
+      continue;
     const PairGeometry g = compute_pair_result(m, s, k, t, in);
+    s.contact_hint[k] = s.results[k].in_contact ? 1 : 0;
     if (commit) s.geometry[k] = g;
     if (s.results[k].in_contact) list[s.touching_count++] = k;
   }
@@ -156,20 +133,26 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
 // deployment is behind, until it is in front again or within the bounds no deeper than the
 // padding's thickness, point 3 (compute_pair_result). An engaged pair that slides over an edge while still penetrating stays
 // engaged (it may slide back onto the face); leaving the plane's half-space resets to front.
-void update_sides(const ContactModel& m, ContactState& s, double t) {
-  for (std::size_t k = 0; k < m.pairs.size(); ++k) {
-    const auto pl = static_cast<std::size_t>(m.pairs[k].plane);
-    const bool active = t >= m.planes[pl].active_from;
-    PairSide& side = s.side[k];
-    const auto g = static_cast<PairGeometry>(s.geometry[k]);
-    if (g == kClear) side = PairSide::front;
-    else if (!active) side = PairSide::behind;
-    else if (g == kInsideBounds) {
-      if (s.results[k].in_contact) side = PairSide::engaged;
-      else if (!s.plane_was_active[pl]) s.deployed_behind[k] = 1;  // behind, and the plane just deployed
-    } else if (side == PairSide::front) side = PairSide::behind;  // crossed beyond an edge
-  }
-  for (std::size_t i = 0; i < m.planes.size(); ++i) s.plane_was_active[i] = t >= m.planes[i].active_from ? 1 : 0;
+// Reads s.plane_was_active of the last accepted step.
+void update_side(const ContactModel& m, ContactState& s, std::size_t k, double t) {
+  const auto pl = static_cast<std::size_t>(m.pairs[k].plane);
+  const bool active = t >= m.planes[pl].active_from;
+  PairSide& side = s.side[k];
+  const auto g = static_cast<PairGeometry>(s.geometry[k]);
+  if (g == kClear) side = PairSide::front;
+  else if (!active) side = PairSide::behind;
+  else if (g == kInsideBounds) {
+    if (s.results[k].in_contact) side = PairSide::engaged;
+    else if (!s.plane_was_active[pl]) s.deployed_behind[k] = 1;  // behind, and the plane just deployed
+  } else if (side == PairSide::front) side = PairSide::behind;  // crossed beyond an edge
+}
+
+// Eight pairs' geometry all kClear (0) and idle all 1.
+bool all_idle_and_clear(const std::uint8_t* geometry, const std::uint8_t* idle) {
+  std::uint64_t g = 0, i = 0;
+  std::memcpy(&g, geometry, sizeof g);
+  std::memcpy(&i, idle, sizeof i);
+  return g == 0 && i == 0x0101010101010101ULL;
 }
 
 }  // namespace
@@ -193,13 +176,26 @@ void evaluate_contacts(const ContactModel& m, ContactState& s, double t, const C
 
 void commit_contacts(const ContactModel& m, ContactState& s, double t, const ContactInputs& in) {
   compute_pair_results(m, s, t, in, true);
-  for (std::size_t k = 0; k < m.pairs.size(); ++k) {
+  const RigidMotion& aircraft = in.frames[static_cast<std::size_t>(m.aircraft_frame)];
+  const std::size_t np = m.pairs.size();
+  for (std::size_t k = 0; k < np; ++k) {
+    // A pair clear of its plane now and when last committed is at rest (element reset, no open
+    // event, side front): committing it again would leave every bit as it is (ContactState::idle).
+    // Most pairs are; eight at a time while all eight are.
+    if (k % 8 == 0 && k + 8 <= np && all_idle_and_clear(s.geometry.data() + k, s.idle.data() + k)) {
+      k += 7;
+      continue;
+    }
+    const bool clear = s.geometry[k] == kClear;
+    if (clear && s.idle[k]) continue;
     const PairResult& r = s.results[k];
     // Out of contact the element is at zero deformation (and so restarts on its loading curve).
     if (!m.pairs[k].record_only) commit_deflection(m.pairs[k].curve, s.elements[k], r.in_contact ? r.penetration : 0.0);
+    record_contact_event(m, s, k, t, aircraft);
+    update_side(m, s, k, t);
+    s.idle[k] = clear ? 1 : 0;
   }
-  record_contact_events(m, s, t, in.frames[static_cast<std::size_t>(m.aircraft_frame)]);
-  update_sides(m, s, t);
+  for (std::size_t i = 0; i < m.planes.size(); ++i) s.plane_was_active[i] = t >= m.planes[i].active_from ? 1 : 0;
 }
 
 }  // namespace seatsim

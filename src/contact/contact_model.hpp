@@ -120,11 +120,20 @@ enum class PairSide : std::uint8_t {
   behind,   // penetrating, but it began outside the bounds or before the plane was deployed
 };
 
+// The length of the broad phase's per-surface columns: the surface count rounded up to a multiple
+// of four (whole vectors). The padding entries are no surface: centre 0, radius -inf, so that
+// every test finds them clear of every plane.
+constexpr std::size_t padded_surface_count(std::size_t surfaces) { return (surfaces + 3) / 4 * 4; }
+
 struct ContactState {
   // commit_contacts: the hysteresis of each pair's element (model.pairs order).
   std::vector<ForceDeflectionState> elements;
   // commit_contacts: the side each pair's surface came from (model.pairs order).
   std::vector<PairSide> side;
+  // commit_contacts: 1 for a pair committed clear of its plane (geometry kClear), and so at rest:
+  // element reset to zero deformation, no open event, side front. Such a pair stays so while it
+  // is clear (commit_contacts skips it). 1 in a fresh state, which is at rest.
+  std::vector<std::uint8_t> idle;
   // commit_contacts: 1 for a pair whose surface was behind its plane's face when the plane was
   // deployed (an inflatable restraint triggered with the occupant already past its face).
   std::vector<std::uint8_t> deployed_behind;
@@ -132,18 +141,20 @@ struct ContactState {
   std::vector<PairResult> results;
   // evaluate_contacts scratch (sized by make_contact_state; never resized in a step):
   std::vector<Plane> world_planes;             // (planes) the planes in world axes (those with candidates)
-  std::vector<Vec3> plane_normal;              // (planes) unit normals, world
   std::vector<double> plane_local_offset;      // (planes) n.q in the carrying frame's axes, m: from the model
-  std::vector<std::uint8_t> plane_ready;       // (planes) world_planes[i] is current
   std::vector<std::uint8_t> plane_was_active;  // (planes) active at the last accepted step
   std::vector<std::uint8_t> geometry;          // (pairs) PairGeometry of the last commit evaluation
-  std::vector<double> surface_x, surface_y, surface_z;  // (surfaces) centres, world, m
-  std::vector<double> surface_radius;          // (surfaces) bounding radii, m: copied from the model
+  // (padded: padded_surface_count entries) centres, world, m: the broad phase's, to a few ulps
+  std::vector<double> surface_x, surface_y, surface_z;
+  std::vector<double> surface_radius;          // (padded) bounding radii, m: copied from the model
+  std::vector<RigidMotion> surface_motion;     // (surfaces) full motions, of the candidates' surfaces only:
+  std::vector<std::uint8_t> surface_ready;     // (surfaces) surface_motion[j] is of this evaluation
   std::vector<Vec3> surface_form_axes2;        // (surfaces) bounding_ellipsoid_axes2, m^2: from the model
-  std::vector<double> cell_test;               // (surfaces) per plane: clearance of the bounding sphere - margin, m; < 0: candidate
-  std::vector<std::uint32_t> candidate_surfaces;  // (surfaces) per plane: the surfaces with cell_test < 0
+  std::vector<double> cell_test;               // (padded) per plane: clearance of the bounding sphere - margin, m; < 0: candidate
+  std::vector<std::uint32_t> candidate_surfaces;  // (padded) per plane: the surfaces with cell_test < 0
   std::vector<std::uint32_t> cell_pair_begin;  // (planes x surfaces + 1) the pairs of cell i * surfaces + j:
   std::vector<std::uint32_t> cell_pairs;       // (pairs) cell_pairs[cell_pair_begin[c] .. cell_pair_begin[c + 1]), ascending
+  std::vector<std::uint8_t> contact_hint;      // (pairs) in contact when last measured (a hint: may be stale)
   std::vector<std::uint32_t> touching;         // indices of the pairs in contact at the last evaluation
   std::size_t touching_count = 0;
   // commit_contacts: events, and the open event of each pair (-1: none).
