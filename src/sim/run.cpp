@@ -381,7 +381,6 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   Model m = model_in;  // completed below by the initial-position procedure, then const
   SimData d;
   d.contact = make_contact_state(m.contact);
-  d.surface_motion.assign(m.contact.surfaces.size(), RigidMotion{});
   d.seat = make_seat_coupling_data(m);
   place_seated(m.occupant, m.posture, d.occupant);
   turn_with_initial_attitude(m, d.occupant);
@@ -442,7 +441,6 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   // nothing in the step loop).
   SimData out_d;
   out_d.contact = make_contact_state(m.contact);
-  out_d.surface_motion.assign(m.contact.surfaces.size(), RigidMotion{});
   out_d.seat = make_seat_coupling_data(m);
   out_d.occupant = d.occupant;
   Recorder rec{m, d, out_d, opt, table, injury_record, n_rows, n_injury};

@@ -54,9 +54,8 @@ struct SimData {
   // ---- compute_kinematics (occupant) -----------------------------------------------------------
   OccupantData occupant;
   std::array<RigidMotion, kNumSegments> segment_motion{};  // world
-  // Not filled: evaluate_contacts derives the surfaces' motions from segment_motion itself
-  // (ContactState::surface_motion, only near a plane). Left for run.cpp, which still sizes it.
-  std::vector<RigidMotion> surface_motion;
+  // (evaluate_contacts derives the contact surfaces' motions from segment_motion itself, only
+  // for the surfaces near a plane: ContactState::surface_motion.)
   std::array<Vec3, 1> reference_points{};                 // [0] midpoint of the hip joints, world
   // ---- evaluate_contacts ---------------------------------------------------------------------
   ContactState contact;

@@ -30,7 +30,6 @@ struct Settled {
   explicit Settled(const std::string& case_name)
       : m(compile_model(load_case(std::string(SEATSIM_SOURCE_DIR) + "/cases/" + case_name))) {
     d.contact = make_contact_state(m.contact);
-    d.surface_motion.assign(m.contact.surfaces.size(), RigidMotion{});
     d.seat = make_seat_coupling_data(m);
     place_seated(m.occupant, m.posture, d.occupant);
     turn_with_initial_attitude(m, d.occupant);

@@ -61,7 +61,6 @@ struct Rig {
   // A SimData sized as run_simulation sizes its own.
   void build(SimData& x) const {
     x.contact = make_contact_state(m.contact);
-    x.surface_motion.assign(m.contact.surfaces.size(), RigidMotion{});
     x.seat = make_seat_coupling_data(m);
   }
 };

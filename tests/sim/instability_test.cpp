@@ -29,7 +29,6 @@ struct Placed {
   SimData d;
   explicit Placed(const char* yaml) : m(compile_model(parse_case(yaml, "watch.yaml"))) {
     d.contact = make_contact_state(m.contact);
-    d.surface_motion.assign(m.contact.surfaces.size(), RigidMotion{});
     d.crash_active = true;
     place_seated(m.occupant, m.posture, d.occupant);
     set_uniform_velocity(d.occupant, m.crash.initial_attitude * m.crash.initial_velocity);

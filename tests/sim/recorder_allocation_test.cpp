@@ -102,7 +102,6 @@ TEST(RecorderAllocation, CrashStepLoopWithSamplesInTheirOwnSimDataAllocatesNothi
   Model m = compile_model(load_case(std::string(SEATSIM_SOURCE_DIR) + "/cases/cami-sled.yaml"));
   auto build = [&](SimData& x) {
     x.contact = make_contact_state(m.contact);
-    x.surface_motion.assign(m.contact.surfaces.size(), RigidMotion{});
     x.seat = make_seat_coupling_data(m);
   };
   SimData d, out;
