@@ -4,7 +4,10 @@
 // inflatable restraint and (by the restraint module) belt webbing. SI units: m, N, s.
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string_view>
 
 namespace seatsim {
@@ -66,6 +69,77 @@ inline double static_force(const ForceDeflectionCurve& c, const ForceDeflectionS
   // point 2 (plastic) starts the fourth-order curve.
   if (s.branch == FdBranch::loading && !(d < s.deflection && s.deflection > c.deflection[1])) return loading_force(c, d);
   return hysteresis_force(c, s, d);
+}
+
+// static_force of one committed state with its branch resolved once (resolve_static_force), for
+// a caller that evaluates the same state at many deflections (the belts' capstan search: about
+// half of cami-sled's ~200k webbing tensions are off the loading curve, and the out-of-line
+// hysteresis_force's call and switch cost ~35 instructions each). Every branch of static_force
+// is one of two curves: below `below` the fourth-order unloading curve through (unload_*), from
+// it on the reloading line (reload_*) -> (curve_*), which is the loading curve itself when
+// curve_deflection <= reload_deflection (a state on the loading curve). The same operations on
+// the same numbers as static_force: the same bits (force_deflection_branch_test), for a finite
+// committed deflection.
+struct StaticForceBranch {
+  double below = -std::numeric_limits<double>::infinity();  // m, unloading for d < below
+  double unload_deflection = 0.0, unload_force = 0.0;        // m, N
+  double reload_deflection = 0.0, reload_force = 0.0;        // m, N
+  double curve_deflection = 0.0, curve_force = 0.0;          // m, N
+};
+
+inline StaticForceBranch resolve_static_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s) {
+  StaticForceBranch b;
+  switch (s.branch) {
+    case FdBranch::loading:
+      // Off the curve only when unloading from beyond point 2 (plastic): d < deflection.
+      if (s.deflection > c.deflection[1]) {
+        b.below = s.deflection;
+        b.unload_deflection = s.deflection;
+        b.unload_force = s.curve_force;
+      }
+      break;
+    case FdBranch::unloading:
+      // Unloading for d <= deflection: d < the next double up (its bits + 1 for a positive finite
+      // deflection, without the libm call).
+      b.below = s.deflection > 0.0 && s.deflection < std::numeric_limits<double>::infinity()
+                    ? std::bit_cast<double>(std::bit_cast<std::uint64_t>(s.deflection) + 1)
+                    : std::nextafter(s.deflection, std::numeric_limits<double>::infinity());
+      b.unload_deflection = s.unload_deflection;
+      b.unload_force = s.unload_force;
+      b.reload_deflection = s.deflection;
+      b.reload_force = s.turn_force;
+      b.curve_deflection = s.curve_deflection;
+      b.curve_force = s.curve_force;
+      break;
+    case FdBranch::reloading:
+      b.below = s.deflection;
+      b.unload_deflection = s.deflection;
+      b.unload_force = s.turn_force;
+      b.reload_deflection = s.reload_deflection;
+      b.reload_force = s.reload_force;
+      b.curve_deflection = s.curve_deflection;
+      b.curve_force = s.curve_force;
+      break;
+  }
+  return b;
+}
+
+// static_force(c, s, d) for b = resolve_static_force(c, s), bit for bit.
+// Always inlined: out of line its call cost about what it saves (~5M instructions on cami-sled).
+[[gnu::always_inline]] inline double static_force(const ForceDeflectionCurve& c, const StaticForceBranch& b, double d) {
+  if (d <= 0.0) return 0.0;
+  if (d < b.below) {
+    // hysteresis_force's unloading_force.
+    if (b.unload_deflection <= 0.0) return 0.0;
+    const double r = d / b.unload_deflection;
+    const double r2 = r * r;
+    return std::min(b.unload_force * r2 * r2, loading_force(c, d));
+  }
+  // hysteresis_force's reloading_force (the loading curve from curve_deflection on).
+  const double dc = b.curve_deflection, dr = b.reload_deflection;
+  if (d >= dc || dc <= dr) return loading_force(c, d);
+  const double line = b.reload_force + (b.curve_force - b.reload_force) * (d - dr) / (dc - dr);
+  return std::min(std::max(line, 0.0), loading_force(c, d));
 }
 
 // Eq. (3): Fs (1 + C rate), never negative (a cushion only pushes, a webbing only pulls).

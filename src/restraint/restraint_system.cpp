@@ -117,7 +117,10 @@ class SectionSolver {
  public:
   SectionSolver(const BeltSectionModel& m, const BeltSectionState& s, const BeltPath& path, double rate1,
                 double rate2, double rate)
-      : m_(m), s_(s), path_(path), rate1_(rate1), rate2_(rate2), rate_(rate) {}
+      : m_(m), s_(s), path_(path), rate1_l0_(rate1 * m.webbing.free_length),
+        rate2_l0_(rate2 * m.webbing.free_length), rate_(rate),
+        side1_(resolve_static_force(m.webbing.curve, s.webbing[0])),
+        side2_(resolve_static_force(m.webbing.curve, s.webbing[1])) {}
 
   // Tensions with `payout` (m) of extra webbing on the anchor side.
   // Inlined (one call a section on the usual path).
@@ -129,7 +132,7 @@ class SectionSolver {
       // No friction on the body: one tension, one elongation for the whole section.
       const double d = l - (l0 + payout);
       t.d1 = t.d2 = d;
-      t.t1 = t.t2 = webbing_tension(m_.webbing, s_.webbing[0], d, rate_);
+      t.t1 = t.t2 = webbing_tension(m_.webbing, side1_, d, rate_);
       t.split = (l0 + payout) * path_.length_p / l - payout;
       return t;
     }
@@ -139,8 +142,8 @@ class SectionSolver {
       r.split = split;
       r.d1 = (l1 - a1) / a1 * l0;
       r.d2 = (l2 - a2) / a2 * l0;
-      r.t1 = webbing_tension(m_.webbing, s_.webbing[0], r.d1, rate1_ * l0 / a1);
-      r.t2 = webbing_tension(m_.webbing, s_.webbing[1], r.d2, rate2_ * l0 / a2);
+      r.t1 = webbing_tension(m_.webbing, side1_, r.d1, rate1_l0_ / a1);  // rate1 l0 / a1
+      r.t2 = webbing_tension(m_.webbing, side2_, r.d2, rate2_l0_ / a2);
     };
     at(s_.split, t);
     // Capstan: the belt holds on the body while T_high <= e^(mu theta) T_low (Euler-Eytelwein).
@@ -183,7 +186,8 @@ class SectionSolver {
   const BeltSectionModel& m_;
   const BeltSectionState& s_;
   const BeltPath& path_;
-  double rate1_, rate2_, rate_;
+  double rate1_l0_, rate2_l0_, rate_;  // the sides' rates times the free length (the search's constants)
+  StaticForceBranch side1_, side2_;  // the sides' webbing states, their branches resolved
 };
 
 // What a section's wrap needs besides its buckle-side end: the contact point C (world), the

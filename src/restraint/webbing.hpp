@@ -6,6 +6,7 @@
 // beyond its free length, in m, delta = L - L_free; when a section is split into two sides by
 // friction on the body, side i carries strain (L_i - s_i)/s_i and is given the deflection
 // strain x L_free, so both sides read the same table. Tension only: a slack belt pushes nothing.
+#include <algorithm>
 #include <string_view>
 
 #include "contact/force_deflection.hpp"
@@ -34,6 +35,14 @@ double elongation_at_force(const ForceDeflectionCurve& curve, double force);
 // Tension of a section side with elongation `deflection` (m) and its rate (m/s), Eq. (3); 0 when slack:
 // contact_force(m.curve, s, deflection, rate) for deflection > 0, bit for bit (webbing_test).
 double webbing_tension(const WebbingModel& m, const ForceDeflectionState& s, double deflection, double rate);
+
+// webbing_tension(m, s, deflection, rate) for b = resolve_static_force(m.curve, s), bit for bit:
+// the sides' branches resolved once per section evaluation, not at each capstan-search tension.
+[[gnu::always_inline]] inline double webbing_tension(const WebbingModel& m, const StaticForceBranch& b, double deflection,
+                                                    double rate) {
+  if (deflection <= 0.0) return 0.0;  // slack: webbing carries tension only
+  return std::max(0.0, static_force(m.curve, b, deflection) * (1.0 + m.curve.rate_coefficient * rate));
+}
 
 // Load-time check of a webbing model; throws std::invalid_argument naming `what`.
 void check_webbing(const WebbingModel& m, std::string_view what);

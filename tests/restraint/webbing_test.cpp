@@ -5,6 +5,7 @@
 
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -131,6 +132,8 @@ TEST(Webbing, StrainTableScalesWithFreeLength) {
 // without a rate term), random deflection histories committed by commit_deflection (loading,
 // unloading beyond point 2, partial reloads, returns to zero), and at each committed state
 // evaluations below, at and above the committed deflection, near the curve's points and at 0.
+// The form with the state's branch resolved once (resolve_static_force, as the capstan search
+// evaluates it) must give the same bits too.
 TEST(Webbing, TensionIsContactForceBitForBitOnEveryBranch) {
   std::mt19937_64 g(8);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -152,10 +155,13 @@ TEST(Webbing, TensionIsContactForceBitForBitOnEveryBranch) {
       const double d = step % 37 == 0 ? 0.0 : (u(g) < 0.5 ? s.deflection + 0.1 * top * (u(g) - 0.5) : top * u(g));
       commit_deflection(w.curve, s, d);
       ++on_branch[static_cast<int>(s.branch)];
-      const std::array<double, 12> probes = {0.0, -1e-3, s.deflection, s.deflection * (1.0 - 1e-9),
+      // The committed deflection one ulp either side too (the branch-resolved form's bounds).
+      const std::array<double, 14> probes = {0.0, -1e-3, s.deflection, s.deflection * (1.0 - 1e-9),
                                              s.deflection * (1.0 + 1e-9), w.curve.deflection[0],
                                              w.curve.deflection[1], w.curve.deflection[2], s.curve_deflection,
-                                             s.reload_deflection, top * u(g), s.deflection * (0.5 + u(g))};
+                                             s.reload_deflection, top * u(g), s.deflection * (0.5 + u(g)),
+                                             std::nextafter(s.deflection, -1.0), std::nextafter(s.deflection, 1.0)};
+      const StaticForceBranch resolved = resolve_static_force(w.curve, s);
       for (double x : probes) {
         const double rate = u(g) < 0.2 ? 0.0 : 4.0 * (u(g) - 0.5);
         const double want = x <= 0.0 ? 0.0 : contact_force(w.curve, s, x, rate);
@@ -163,13 +169,18 @@ TEST(Webbing, TensionIsContactForceBitForBitOnEveryBranch) {
         ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want))
             << "curve " << curve << " step " << step << " branch " << static_cast<int>(s.branch) << " d " << x
             << " rate " << rate << ": " << got << " vs " << want;
+        // The sides' branches resolved once (the capstan search's form): the same bits.
+        const double got_resolved = webbing_tension(w, resolved, x, rate);
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(got_resolved), std::bit_cast<std::uint64_t>(want))
+            << "resolved: curve " << curve << " step " << step << " branch " << static_cast<int>(s.branch) << " d "
+            << x << " rate " << rate << ": " << got_resolved << " vs " << want;
         ++compared;
       }
     }
   }
   // Every branch was exercised, many times.
   for (long long n : on_branch) EXPECT_GT(n, 500);
-  EXPECT_EQ(compared, 100LL * 300 * 12);
+  EXPECT_EQ(compared, 100LL * 300 * 14);
 }
 
 }  // namespace
