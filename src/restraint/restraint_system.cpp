@@ -137,7 +137,10 @@ class SectionSolver {
       return t;
     }
     const double l1 = path_.length_p, l2 = l - l1;
-    auto at = [&](double split, SideTensions& r) {
+    // at and the searches' h always inlined (flatten left them out of line): the Illinois loop's
+    // call cost its live values' spills and reloads and the tensions' round trip through memory
+    // (cami-sled -1.2M instructions).
+    auto at = [&](double split, SideTensions& r) __attribute__((always_inline)) {
       const double a1 = std::max(split + payout, 1e-9), a2 = std::max(l0 - split, 1e-9);
       r.split = split;
       r.d1 = (l1 - a1) / a1 * l0;
@@ -171,11 +174,11 @@ class SectionSolver {
     };
     if (t.t1 - e * t.t2 > held) {
       // Webbing slides from the buckle side to the anchor side: more split, until T1 = e T2.
-      auto h = [&](double sp) { at(sp, last); return last.t1 - e * last.t2; };
+      auto h = [&](double sp) __attribute__((always_inline)) { at(sp, last); return last.t1 - e * last.t2; };
       const double hi = std::max(s_.split, l1 - payout);
       settle(find_bracketed_root(h, s_.split, hi, t.t1 - e * t.t2, h(hi), 1e-12, 60));
     } else if (t.t2 - e * t.t1 > held) {
-      auto h = [&](double sp) { at(sp, last); return last.t2 - e * last.t1; };
+      auto h = [&](double sp) __attribute__((always_inline)) { at(sp, last); return last.t2 - e * last.t1; };
       const double lo = std::min(s_.split, l0 - l2);
       settle(find_bracketed_root(h, lo, s_.split, h(lo), t.t2 - e * t.t1, 1e-12, 60));
     }
