@@ -117,7 +117,10 @@ class SectionSolver {
  public:
   SectionSolver(const BeltSectionModel& m, const BeltSectionState& s, const BeltPath& path, double rate1,
                 double rate2, double rate)
-      : m_(m), s_(s), path_(path), rate1_(rate1), rate2_(rate2), rate_(rate) {}
+      : m_(m), s_(s), path_(path), rate1_l0_(rate1 * m.webbing.free_length),
+        rate2_l0_(rate2 * m.webbing.free_length), rate_(rate),
+        side1_(resolve_static_force(m.webbing.curve, s.webbing[0])),
+        side2_(resolve_static_force(m.webbing.curve, s.webbing[1])) {}
 
   // Tensions with `payout` (m) of extra webbing on the anchor side.
   // Inlined (one call a section on the usual path).
@@ -129,18 +132,21 @@ class SectionSolver {
       // No friction on the body: one tension, one elongation for the whole section.
       const double d = l - (l0 + payout);
       t.d1 = t.d2 = d;
-      t.t1 = t.t2 = webbing_tension(m_.webbing, s_.webbing[0], d, rate_);
+      t.t1 = t.t2 = webbing_tension(m_.webbing, side1_, d, rate_);
       t.split = (l0 + payout) * path_.length_p / l - payout;
       return t;
     }
     const double l1 = path_.length_p, l2 = l - l1;
-    auto at = [&](double split, SideTensions& r) {
+    // at and the searches' h always inlined (flatten left them out of line): the Illinois loop's
+    // call cost its live values' spills and reloads and the tensions' round trip through memory
+    // (cami-sled -1.2M instructions).
+    auto at = [&](double split, SideTensions& r) __attribute__((always_inline)) {
       const double a1 = std::max(split + payout, 1e-9), a2 = std::max(l0 - split, 1e-9);
       r.split = split;
       r.d1 = (l1 - a1) / a1 * l0;
       r.d2 = (l2 - a2) / a2 * l0;
-      r.t1 = webbing_tension(m_.webbing, s_.webbing[0], r.d1, rate1_ * l0 / a1);
-      r.t2 = webbing_tension(m_.webbing, s_.webbing[1], r.d2, rate2_ * l0 / a2);
+      r.t1 = webbing_tension(m_.webbing, side1_, r.d1, rate1_l0_ / a1);  // rate1 l0 / a1
+      r.t2 = webbing_tension(m_.webbing, side2_, r.d2, rate2_l0_ / a2);
     };
     at(s_.split, t);
     // Capstan: the belt holds on the body while T_high <= e^(mu theta) T_low (Euler-Eytelwein).
@@ -168,11 +174,11 @@ class SectionSolver {
     };
     if (t.t1 - e * t.t2 > held) {
       // Webbing slides from the buckle side to the anchor side: more split, until T1 = e T2.
-      auto h = [&](double sp) { at(sp, last); return last.t1 - e * last.t2; };
+      auto h = [&](double sp) __attribute__((always_inline)) { at(sp, last); return last.t1 - e * last.t2; };
       const double hi = std::max(s_.split, l1 - payout);
       settle(find_bracketed_root(h, s_.split, hi, t.t1 - e * t.t2, h(hi), 1e-12, 60));
     } else if (t.t2 - e * t.t1 > held) {
-      auto h = [&](double sp) { at(sp, last); return last.t2 - e * last.t1; };
+      auto h = [&](double sp) __attribute__((always_inline)) { at(sp, last); return last.t2 - e * last.t1; };
       const double lo = std::min(s_.split, l0 - l2);
       settle(find_bracketed_root(h, lo, s_.split, h(lo), t.t2 - e * t.t1, 1e-12, 60));
     }
@@ -183,7 +189,8 @@ class SectionSolver {
   const BeltSectionModel& m_;
   const BeltSectionState& s_;
   const BeltPath& path_;
-  double rate1_, rate2_, rate_;
+  double rate1_l0_, rate2_l0_, rate_;  // the sides' rates times the free length (the search's constants)
+  StaticForceBranch side1_, side2_;  // the sides' webbing states, their branches resolved
 };
 
 // What a section's wrap needs besides its buckle-side end: the contact point C (world), the
