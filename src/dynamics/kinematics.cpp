@@ -1,5 +1,7 @@
 #include "dynamics/kinematics.hpp"
 
+#include <utility>
+
 #include "dynamics/hinge_rotation.hpp"
 #include "dynamics/lanes4.hpp"
 #include "dynamics/spatial.hpp"
@@ -222,17 +224,17 @@ void compute_kinematics(const OccupantModel& model, OccupantData& d) {
   limb_kinematics(model, d);
 }
 
-void compute_position_derivative(const OccupantModel&, const VecQ& q, const VecV& v,
-                                 VecQ& qdot) {
-  qdot.head<3>() = v.head<3>();
-  for (int i = 0; i < kNumSegments; ++i) {
-    const SegmentLayout& L = kSegmentLayout[i];
-    if (L.type == JointType::kHinge) {
-      qdot[L.q_index] = v[L.v_index];
-      continue;
-    }
-    const int qi = L.type == JointType::kFree ? 3 : L.q_index;
-    const int vi = L.type == JointType::kFree ? 3 : L.v_index;
+namespace {
+
+// Segment I's position rates, its layout a compile-time constant (no per-segment branches).
+template <int I>
+inline void segment_position_derivative(const VecQ& q, const VecV& v, VecQ& qdot) {
+  constexpr SegmentLayout L = kSegmentLayout[I];
+  if constexpr (L.type == JointType::kHinge) {
+    qdot[L.q_index] = v[L.v_index];
+  } else {
+    constexpr int qi = L.type == JointType::kFree ? 3 : L.q_index;
+    constexpr int vi = L.type == JointType::kFree ? 3 : L.v_index;
     const Quat a = quat_at(q, qi);
     const Quat w(0.0, v[vi], v[vi + 1], v[vi + 2]);
     const Quat r = a * w;  // q' = 1/2 q (x) (0, w), w in the rotated (child) axes
@@ -241,6 +243,19 @@ void compute_position_derivative(const OccupantModel&, const VecQ& q, const VecV
     qdot[qi + 2] = 0.5 * r.y();
     qdot[qi + 3] = 0.5 * r.z();
   }
+}
+
+template <int... I>
+inline void position_derivative_all(const VecQ& q, const VecV& v, VecQ& qdot, std::integer_sequence<int, I...>) {
+  (segment_position_derivative<I>(q, v, qdot), ...);
+}
+
+}  // namespace
+
+void compute_position_derivative(const OccupantModel&, const VecQ& q, const VecV& v,
+                                 VecQ& qdot) {
+  qdot.head<3>() = v.head<3>();
+  position_derivative_all(q, v, qdot, std::make_integer_sequence<int, kNumSegments>{});
 }
 
 void normalize_positions(const OccupantModel&, VecQ& q) {
