@@ -259,16 +259,23 @@ constexpr Pack4 kUnitColumn[3] = {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0
 // (the double product as two lazy 3 x 3 products, product_column; the outer products entry by
 // entry (m r_i) r_j, r_i hp_j, hp_i r_j; shift times the identity's 1 and 0).
 // `base` is what out held (out itself, or the parent's own inertia for its first child).
+//
+// kLeaf: a leaf's composite body is its own, first moment c1 = +0, so hp = e c1 is signed zeros and
+// the two hp terms can be left out exactly: shift times 1 or +0 is never -0 (shift = m |r|^2 plus
+// the zero 2 r.hp is m |r|^2 >= +0), so neither is shift - (m r_i) r_j (a difference is -0 only
+// from -0 - +0), and subtracting a signed zero from a number other than -0 leaves it unchanged.
+template <bool kLeaf = false>
 inline void add_shifted_inertia(const Mat3& e, const Mat3& ibar, const Vec3& r, const Vec3& hp,
                                 double m, double shift, const Mat3& base, Mat3& out) {
   const Pack4 e0 = column_pack(e, 0), e1 = column_pack(e, 1), e2 = column_pack(e, 2);
   Pack4 t[3];  // e * ibar
   for (int c = 0; c < 3; ++c) t[c] = product_column(e0, e1, e2, ibar(0, c), ibar(1, c), ibar(2, c));
-  const Pack4 rv = vec3_pack(r), hv = vec3_pack(hp), mr = broadcast(m) * rv;
+  const Pack4 rv = vec3_pack(r), mr = broadcast(m) * rv;
+  [[maybe_unused]] const Pack4 hv = vec3_pack(hp);
   for (int c = 0; c < 3; ++c) {
     const Pack4 rirt = product_column(t[0], t[1], t[2], e(c, 0), e(c, 1), e(c, 2));
-    const Pack4 shifted =
-        ((broadcast(shift) * kUnitColumn[c] - mr * broadcast(r[c])) - rv * broadcast(hp[c])) - hv * broadcast(r[c]);
+    Pack4 shifted = broadcast(shift) * kUnitColumn[c] - mr * broadcast(r[c]);
+    if constexpr (!kLeaf) shifted = (shifted - rv * broadcast(hp[c])) - hv * broadcast(r[c]);
     const Pack4 col = column_pack(base, c) + (rirt + shifted);
     out(0, c) = col[0];
     out(1, c) = col[1];
@@ -321,23 +328,33 @@ inline void crba_step(const OccupantModel& model, OccupantData& d, MatV& h, Pend
     // (a plain 3 x 3 matrix times a vector: rows 0 and 1 (p0 + p1) + p2, row 2 p0 + (p1 + p2);
     // squaredNorm and dot (p0 + p1) + p2): the same results as those expressions, without their
     // out-of-line calls.
-    const Vec3 hp((e(0, 0) * c1[0] + e(0, 1) * c1[1]) + e(0, 2) * c1[2],
-                  (e(1, 0) * c1[0] + e(1, 1) * c1[1]) + e(1, 2) * c1[2],
-                  e(2, 0) * c1[0] + (e(2, 1) * c1[1] + e(2, 2) * c1[2]));
+    constexpr bool kLeaf = !has_children(I);
+    // A leaf's c1 is +0: hp is signed zeros, 2 r.hp a signed zero that leaves m |r|^2 (>= +0)
+    // unchanged, and m r + hp is m r but for a zero's sign, which the moment's sums drop (it starts
+    // as 0 + x, never -0, so adding a signed zero leaves it unchanged): all left out, exactly.
+    Vec3 hp = Vec3::Zero();
+    double shift;
     const double rr = (r[0] * r[0] + r[1] * r[1]) + r[2] * r[2];
-    const double rh = (r[0] * hp[0] + r[1] * hp[1]) + r[2] * hp[2];
-    const double shift = m * rr + 2.0 * rh;
+    if constexpr (kLeaf) {
+      shift = m * rr;
+    } else {
+      hp = Vec3((e(0, 0) * c1[0] + e(0, 1) * c1[1]) + e(0, 2) * c1[2],
+                (e(1, 0) * c1[0] + e(1, 1) * c1[1]) + e(1, 2) * c1[2],
+                e(2, 0) * c1[0] + (e(2, 1) * c1[1] + e(2, 2) * c1[2]));
+      const double rh = (r[0] * hp[0] + r[1] * hp[1]) + r[2] * hp[2];
+      shift = m * rr + 2.0 * rh;
+    }
     Vec3& moment = d.scratch_moment[p];
     if constexpr (is_first_child(I)) {
       // The parent's own body plus this first contribution (0 + x, as the sums from zero: -0 -> +0).
       const Mat3 own = model.segments[p].inertia.asDiagonal();
-      add_shifted_inertia(e, ibar, r, hp, m, shift, own, d.scratch_inertia[p]);
+      add_shifted_inertia<kLeaf>(e, ibar, r, hp, m, shift, own, d.scratch_inertia[p]);
       d.scratch_mass[p] = model.segments[p].mass + m;
-      for (int k = 0; k < 3; ++k) moment[k] = 0.0 + (m * r[k] + hp[k]);
+      for (int k = 0; k < 3; ++k) moment[k] = 0.0 + (kLeaf ? m * r[k] : m * r[k] + hp[k]);
     } else {
-      add_shifted_inertia(e, ibar, r, hp, m, shift, d.scratch_inertia[p], d.scratch_inertia[p]);
+      add_shifted_inertia<kLeaf>(e, ibar, r, hp, m, shift, d.scratch_inertia[p], d.scratch_inertia[p]);
       d.scratch_mass[p] += m;
-      for (int k = 0; k < 3; ++k) moment[k] += m * r[k] + hp[k];
+      for (int k = 0; k < 3; ++k) moment[k] += kLeaf ? m * r[k] : m * r[k] + hp[k];
     }
   }
 }
