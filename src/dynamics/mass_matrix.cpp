@@ -269,7 +269,15 @@ inline void add_shifted_inertia(const Mat3& e, const Mat3& ibar, const Vec3& r, 
                                 double m, double shift, const Mat3& base, Mat3& out) {
   const Pack4 e0 = column_pack(e, 0), e1 = column_pack(e, 1), e2 = column_pack(e, 2);
   Pack4 t[3];  // e * ibar
-  for (int c = 0; c < 3; ++c) t[c] = product_column(e0, e1, e2, ibar(0, c), ibar(1, c), ibar(2, c));
+  if constexpr (kLeaf) {
+    // A leaf's ibar is its diagonal inertia (+0 off the diagonal): the product's other two terms
+    // are signed zeros, which can change only the sign of a zero entry of e ibar, and the sign of
+    // a zero there reaches nothing (below, a zero sum is added to the base, never -0: it holds the
+    // parent's own inertia, +0 off the diagonal, plus sums from it).
+    t[0] = e0 * broadcast(ibar(0, 0)), t[1] = e1 * broadcast(ibar(1, 1)), t[2] = e2 * broadcast(ibar(2, 2));
+  } else {
+    for (int c = 0; c < 3; ++c) t[c] = product_column(e0, e1, e2, ibar(0, c), ibar(1, c), ibar(2, c));
+  }
   const Pack4 rv = vec3_pack(r), mr = broadcast(m) * rv;
   [[maybe_unused]] const Pack4 hv = vec3_pack(hp);
   for (int c = 0; c < 3; ++c) {
