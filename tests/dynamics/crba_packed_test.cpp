@@ -5,7 +5,9 @@
 // against the kinetic-energy Hessian in equations_of_motion_test.cpp.)
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 #include "dynamics/mass_matrix.hpp"
@@ -137,13 +139,15 @@ void expect_bitwise(const OccupantModel& m, OccupantData& d, const char* what) {
   compute_mass_matrix(m, d);
   for (int k = 0; k < kNv; ++k)
     for (int i = 0; i < kNv; ++i)
-      ASSERT_EQ(d.mass_matrix(i, k), reference(i, k)) << what << " A(" << i << "," << k << ")";
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(d.mass_matrix(i, k)), std::bit_cast<std::uint64_t>(reference(i, k)))
+          << what << " A(" << i << "," << k << ")";
   MatV upper_ref = MatV::Constant(-7.0), upper = MatV::Constant(-7.0);
   reference_crba<false>(m, d, upper_ref);
   compute_mass_matrix_upper(m, d, upper);
   for (int k = 0; k < kNv; ++k)
     for (int i = 0; i < kNv; ++i)
-      ASSERT_EQ(upper(i, k), upper_ref(i, k)) << what << " upper(" << i << "," << k << ")";
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(upper(i, k)), std::bit_cast<std::uint64_t>(upper_ref(i, k)))
+          << what << " upper(" << i << "," << k << ")";
   EXPECT_GT(reference.norm(), 1.0);  // not vacuous
 }
 
@@ -161,6 +165,33 @@ TEST(MassMatrixPacked, EqualsTheUnpackedCrbaBitForBit) {
   p.head_pitch = 0.2;
   place_seated(dummy, p, d);
   expect_bitwise(dummy, d, "hybrid2");
+}
+
+// States full of exact zeros (every joint at rest angle, signed-zero quaternion parts, the leaves'
+// offsets with zero components) where the leaves' shortened inertia shift must still give every
+// bit, the signs of zeros included.
+TEST(MassMatrixPacked, EqualsTheUnpackedCrbaOnZeroRotations) {
+  const OccupantModel dummy = make_occupant(OccupantKind::kHybrid2Dummy50, JointKind::kDummy);
+  for (int variant = 0; variant < 4; ++variant) {
+    OccupantModel m = variant < 2 ? dummy : testing::make_random_model(7u + static_cast<unsigned>(variant));
+    if (variant == 3)
+      for (JointGeometry& g : m.joints) g.in_child.x() = 0.0, g.in_parent.y() = -0.0;
+    OccupantData d;
+    d.q.setZero();
+    d.v.setZero();
+    for (int i = 0; i < kNumSegments; ++i) {
+      const SegmentLayout& L = kSegmentLayout[i];
+      if (L.type == JointType::kHinge) {
+        d.q[L.q_index] = variant == 1 ? -0.0 : 0.0;
+      } else {
+        const int qi = L.type == JointType::kFree ? 3 : L.q_index;
+        d.q[qi] = 1.0;
+        if (variant % 2 == 1)
+          for (int k = 1; k < 4; ++k) d.q[qi + k] = -0.0;
+      }
+    }
+    expect_bitwise(m, d, "zero rotations");
+  }
 }
 
 }  // namespace crba_packed_test
