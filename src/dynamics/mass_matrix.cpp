@@ -167,6 +167,13 @@ constexpr bool hinge_children_ok() {
 }
 static_assert(hinge_children_ok(), "hinge columns ride in lane 3 of their ball parent's walk");
 
+// A leaf (no children): its composite body is its own, first moment +0.
+constexpr bool has_children(int i) {
+  for (int k = i + 1; k < kNumSegments; ++k)
+    if (kSegmentLayout[k].parent == i) return true;
+  return false;
+}
+
 // A hinge segment's F column after its first level (in its parent's axes), waiting for the
 // parent's walk; indexed by the parent.
 using PendingColumns = std::array<Vec6, kNumSegments>;
@@ -218,14 +225,22 @@ inline void crba_segment(OccupantData& d, MatV& h, double m, const Vec3& c1, con
   // The angular rows of S are unit columns (ball 1, hinge e_y, free [0 1]), so Ibar times them is
   // Ibar's own columns, exactly (the dense product only adds zeros).
   static_assert(NL != 3, "3-DOF segments: crba_segment3");
-  if constexpr (NL == 1) {
-    f.template topRows<3>() = ibar.col(1) + cross_columns<1>(c1, si.template bottomRows<3>());
+  if constexpr (NL == 1 && !has_children(I)) {
+    // A leaf hinge: c1 = +0, so c1 x (anything finite) is signed zeros and c1 x e_y is +0s (e_y's
+    // zeros are +0); Ibar's column (+0, I_y, +0) plus signed zeros is itself, and m S_bot - (+0)
+    // is m S_bot: the same F without the two cross products.
+    f.template topRows<3>() = ibar.col(1);
+    f.template bottomRows<3>() = m * si.template bottomRows<3>();
   } else {
-    f.template topLeftCorner<3, 3>() = cross_columns<3>(c1, s.template block<3, 3>(3, 0));
-    f.template topRightCorner<3, 3>() = ibar;
+    if constexpr (NL == 1) {
+      f.template topRows<3>() = ibar.col(1) + cross_columns<1>(c1, si.template bottomRows<3>());
+    } else {
+      f.template topLeftCorner<3, 3>() = cross_columns<3>(c1, s.template block<3, 3>(3, 0));
+      f.template topRightCorner<3, 3>() = ibar;
+    }
+    f.template bottomRows<3>() =
+        m * si.template bottomRows<3>() - cross_columns<NL>(c1, si.template topRows<3>());
   }
-  f.template bottomRows<3>() =
-      m * si.template bottomRows<3>() - cross_columns<NL>(c1, si.template topRows<3>());
   // H_ii = S^T F (upper triangle; both for the full matrix).
   for (int c = 0; c < NL; ++c)
     for (int r = 0; r < NL; ++r)
@@ -295,11 +310,6 @@ inline void add_shifted_inertia(const Mat3& e, const Mat3& ibar, const Vec3& r, 
 // moment +0, inertia diag(I) with +0 off the diagonal). Not copied into the scratch up front: a
 // leaf's is read from the model, and a parent's is the base its first child (the highest index:
 // leaves first) adds to, so the scratch holds only sums.
-constexpr bool has_children(int i) {
-  for (int k = i + 1; k < kNumSegments; ++k)
-    if (kSegmentLayout[k].parent == i) return true;
-  return false;
-}
 constexpr bool is_first_child(int i) {
   for (int k = i + 1; k < kNumSegments; ++k)
     if (kSegmentLayout[k].parent == kSegmentLayout[i].parent) return false;
