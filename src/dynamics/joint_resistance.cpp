@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "math/rotation.hpp"
 
@@ -146,26 +147,39 @@ Vec3 ball_resistance_inside_stop(const JointResistance& j, bool anisotropic, dou
 
 }  // namespace
 
-void compute_joint_resistance(const OccupantModel& model, OccupantData& d) {
-  d.joint_resistance.head<6>().setZero();
-  for (int jt = 0; jt < kNumJoints; ++jt) {
-    const SegmentLayout& L = kSegmentLayout[child_segment(static_cast<Joint>(jt))];
-    const JointResistance& r = model.resistance[jt];
-    if (L.type == JointType::kHinge) {
-      d.joint_resistance[L.v_index] = compute_hinge_resistance(r, d.q[L.q_index], d.v[L.v_index]);
+namespace {
+
+// Joint J's resistance, its layout a compile-time constant (no per-joint type branch or index loads).
+template <int J>
+inline void joint_resistance_at(const OccupantModel& model, OccupantData& d) {
+  constexpr SegmentLayout L = kSegmentLayout[child_segment(static_cast<Joint>(J))];
+  const JointResistance& r = model.resistance[J];
+  if constexpr (L.type == JointType::kHinge) {
+    d.joint_resistance[L.v_index] = compute_hinge_resistance(r, d.q[L.q_index], d.v[L.v_index]);
+  } else {
+    constexpr int qi = L.q_index;
+    const Vec3 w = d.v.segment<3>(L.v_index);
+    const bool anisotropic = has_anisotropic_stop(r);
+    const Vec3 qv(d.q[qi + 1], d.q[qi + 2], d.q[qi + 3]);
+    if (ball_stop_certainly_inactive(r, anisotropic, d.q[qi], qv)) {
+      d.joint_resistance.segment<3>(L.v_index) = ball_resistance_inside_stop(r, anisotropic, d.q[qi], qv, w);
     } else {
-      const int qi = L.q_index;
-      const Vec3 w = d.v.segment<3>(L.v_index);
-      const bool anisotropic = has_anisotropic_stop(r);
-      const Vec3 qv(d.q[qi + 1], d.q[qi + 2], d.q[qi + 3]);
-      if (ball_stop_certainly_inactive(r, anisotropic, d.q[qi], qv)) {
-        d.joint_resistance.segment<3>(L.v_index) = ball_resistance_inside_stop(r, anisotropic, d.q[qi], qv, w);
-      } else {
-        const Quat qr = Quat(d.q[qi], d.q[qi + 1], d.q[qi + 2], d.q[qi + 3]).normalized();
-        d.joint_resistance.segment<3>(L.v_index) = compute_ball_resistance(r, rotation_vector_from_quat(qr), w);
-      }
+      const Quat qr = Quat(d.q[qi], d.q[qi + 1], d.q[qi + 2], d.q[qi + 3]).normalized();
+      d.joint_resistance.segment<3>(L.v_index) = compute_ball_resistance(r, rotation_vector_from_quat(qr), w);
     }
   }
+}
+
+template <int... J>
+inline void joint_resistance_all(const OccupantModel& model, OccupantData& d, std::integer_sequence<int, J...>) {
+  (joint_resistance_at<J>(model, d), ...);
+}
+
+}  // namespace
+
+void compute_joint_resistance(const OccupantModel& model, OccupantData& d) {
+  d.joint_resistance.head<6>().setZero();
+  joint_resistance_all(model, d, std::make_integer_sequence<int, kNumJoints>{});
 }
 
 }  // namespace seatsim
