@@ -23,12 +23,21 @@ double stop_with_damping(const JointResistance& j, double excess, double excess_
   return std::max(0.0, compute_stop_moment(j, excess) + j.stop_damping * ramp * excess_rate);
 }
 
-double compute_hinge_resistance(const JointResistance& j, double angle, double rate) {
+namespace {
+
+// compute_hinge_resistance's body, inlined into the per-joint loop below.
+inline double hinge_resistance(const JointResistance& j, double angle, double rate) {
   double m = -stop_with_damping(j, angle - j.upper_limit, rate) + stop_with_damping(j, j.lower_limit - angle, -rate);
   m -= j.damping * rate;
   // Dummy constant moment, smooth through zero rate: T tanh(rate / rate0).
   if (j.friction_torque > 0.0) m -= j.friction_torque * std::tanh(rate / j.friction_rate);
   return m;
+}
+
+}  // namespace
+
+double compute_hinge_resistance(const JointResistance& j, double angle, double rate) {
+  return hinge_resistance(j, angle, rate);
 }
 
 namespace {
@@ -155,7 +164,7 @@ inline void joint_resistance_at(const OccupantModel& model, OccupantData& d) {
   constexpr SegmentLayout L = kSegmentLayout[child_segment(static_cast<Joint>(J))];
   const JointResistance& r = model.resistance[J];
   if constexpr (L.type == JointType::kHinge) {
-    d.joint_resistance[L.v_index] = compute_hinge_resistance(r, d.q[L.q_index], d.v[L.v_index]);
+    d.joint_resistance[L.v_index] = hinge_resistance(r, d.q[L.q_index], d.v[L.v_index]);
   } else {
     constexpr int qi = L.q_index;
     const Vec3 w = d.v.segment<3>(L.v_index);
