@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "math/rotation.hpp"
 
@@ -22,12 +23,21 @@ double stop_with_damping(const JointResistance& j, double excess, double excess_
   return std::max(0.0, compute_stop_moment(j, excess) + j.stop_damping * ramp * excess_rate);
 }
 
-double compute_hinge_resistance(const JointResistance& j, double angle, double rate) {
+namespace {
+
+// compute_hinge_resistance's body, inlined into the per-joint loop below.
+inline double hinge_resistance(const JointResistance& j, double angle, double rate) {
   double m = -stop_with_damping(j, angle - j.upper_limit, rate) + stop_with_damping(j, j.lower_limit - angle, -rate);
   m -= j.damping * rate;
   // Dummy constant moment, smooth through zero rate: T tanh(rate / rate0).
   if (j.friction_torque > 0.0) m -= j.friction_torque * std::tanh(rate / j.friction_rate);
   return m;
+}
+
+}  // namespace
+
+double compute_hinge_resistance(const JointResistance& j, double angle, double rate) {
+  return hinge_resistance(j, angle, rate);
 }
 
 namespace {
@@ -146,26 +156,39 @@ Vec3 ball_resistance_inside_stop(const JointResistance& j, bool anisotropic, dou
 
 }  // namespace
 
-void compute_joint_resistance(const OccupantModel& model, OccupantData& d) {
-  d.joint_resistance.head<6>().setZero();
-  for (int jt = 0; jt < kNumJoints; ++jt) {
-    const SegmentLayout& L = kSegmentLayout[child_segment(static_cast<Joint>(jt))];
-    const JointResistance& r = model.resistance[jt];
-    if (L.type == JointType::kHinge) {
-      d.joint_resistance[L.v_index] = compute_hinge_resistance(r, d.q[L.q_index], d.v[L.v_index]);
+namespace {
+
+// Joint J's resistance, its layout a compile-time constant (no per-joint type branch or index loads).
+template <int J>
+inline void joint_resistance_at(const OccupantModel& model, OccupantData& d) {
+  constexpr SegmentLayout L = kSegmentLayout[child_segment(static_cast<Joint>(J))];
+  const JointResistance& r = model.resistance[J];
+  if constexpr (L.type == JointType::kHinge) {
+    d.joint_resistance[L.v_index] = hinge_resistance(r, d.q[L.q_index], d.v[L.v_index]);
+  } else {
+    constexpr int qi = L.q_index;
+    const Vec3 w = d.v.segment<3>(L.v_index);
+    const bool anisotropic = has_anisotropic_stop(r);
+    const Vec3 qv(d.q[qi + 1], d.q[qi + 2], d.q[qi + 3]);
+    if (ball_stop_certainly_inactive(r, anisotropic, d.q[qi], qv)) {
+      d.joint_resistance.segment<3>(L.v_index) = ball_resistance_inside_stop(r, anisotropic, d.q[qi], qv, w);
     } else {
-      const int qi = L.q_index;
-      const Vec3 w = d.v.segment<3>(L.v_index);
-      const bool anisotropic = has_anisotropic_stop(r);
-      const Vec3 qv(d.q[qi + 1], d.q[qi + 2], d.q[qi + 3]);
-      if (ball_stop_certainly_inactive(r, anisotropic, d.q[qi], qv)) {
-        d.joint_resistance.segment<3>(L.v_index) = ball_resistance_inside_stop(r, anisotropic, d.q[qi], qv, w);
-      } else {
-        const Quat qr = Quat(d.q[qi], d.q[qi + 1], d.q[qi + 2], d.q[qi + 3]).normalized();
-        d.joint_resistance.segment<3>(L.v_index) = compute_ball_resistance(r, rotation_vector_from_quat(qr), w);
-      }
+      const Quat qr = Quat(d.q[qi], d.q[qi + 1], d.q[qi + 2], d.q[qi + 3]).normalized();
+      d.joint_resistance.segment<3>(L.v_index) = compute_ball_resistance(r, rotation_vector_from_quat(qr), w);
     }
   }
+}
+
+template <int... J>
+inline void joint_resistance_all(const OccupantModel& model, OccupantData& d, std::integer_sequence<int, J...>) {
+  (joint_resistance_at<J>(model, d), ...);
+}
+
+}  // namespace
+
+void compute_joint_resistance(const OccupantModel& model, OccupantData& d) {
+  d.joint_resistance.head<6>().setZero();
+  joint_resistance_all(model, d, std::make_integer_sequence<int, kNumJoints>{});
 }
 
 }  // namespace seatsim
