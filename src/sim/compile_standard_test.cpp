@@ -10,10 +10,12 @@ namespace {
 
 // The keys a standard test sets.
 constexpr const char* kStandardTestKeys[] = {
-    "crash.pulse.shape",         "crash.pulse.peak",          "crash.pulse.duration",
-    "crash.pulse.velocity_change", "crash.pulse.rise_time",   "crash.pulse.fall_time",
-    "crash.pulse.direction.azimuth", "crash.pulse.direction.elevation", "crash.initial_attitude.yaw",
-    "crash.initial_attitude.pitch", "crash.initial_attitude.roll"};
+    "crash.pulse.shape",           "crash.pulse.peak",
+    "crash.pulse.duration",        "crash.pulse.velocity_change",
+    "crash.pulse.rise_time",       "crash.pulse.fall_time",
+    "crash.pulse.direction.azimuth", "crash.pulse.direction.elevation",
+    "crash.initial_attitude.yaw",  "crash.initial_attitude.pitch",
+    "crash.initial_attitude.roll"};
 
 }  // namespace
 
