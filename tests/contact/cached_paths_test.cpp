@@ -10,24 +10,19 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <stdexcept>
 #include <vector>
 
+#include "../same_bits.hpp"
 #include "contact/contact_forces.hpp"
 #include "contact/force_deflection.hpp"
+#include "random_histories.hpp"
 
 namespace seatsim {
 namespace cached_paths_test {
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
-template <class M>
-bool same_bits(const M& a, const M& b) {
-  for (Eigen::Index i = 0; i < a.size(); ++i)
-    if (!same_bits(a.data()[i], b.data()[i])) return false;
-  return true;
-}
+using test::same_bits;
 
 Mat3 random_rotation(std::mt19937& rng) {
   std::normal_distribution<double> g(0.0, 1.0);
@@ -167,31 +162,22 @@ TEST(CachedPaths, StaticForceFromCachedConstantsMatchesTheCommittedStateBitForBi
       ForceDeflectionCurve{{0.010, 0.050, 0.065}, {200.0, 1200.0, 10000.0}, 0.1},  // convex cushion
       ForceDeflectionCurve{{0.01, 0.02, 0.04}, {1000.0, 1500.0, 2000.0}, 0.0},     // concave pad
       ForceDeflectionCurve{{0.002, 0.005, 0.010}, {200.0, 1000.0, 10000.0}, 0.0}};  // floor
-  std::mt19937 rng(88);
-  std::array<int, 3> branch_seen{};
+  std::mt19937 rate_rng(89);
   int checked = 0;
-  for (const ForceDeflectionCurve& c : curves) {
-    const double span = 1.3 * c.deflection[2];
-    std::uniform_real_distribution<double> step(-0.15 * span, 0.15 * span), probe(-0.05 * span, span);
-    for (int run = 0; run < 40; ++run) {
-      ForceDeflectionState s;
-      double d = 0.0;
-      for (int k = 0; k < 200; ++k) {
-        d = std::clamp(d + step(rng), -0.01 * span, span);
-        commit_deflection(c, s, d);
-        ++branch_seen[static_cast<std::size_t>(s.branch)];
+  const auto branch_seen = test::for_random_histories(
+      curves, 88, [&](const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d, const auto& probe) {
+        const double span = 1.3 * c.deflection[2];
+        std::uniform_real_distribution<double> rate_dist(-7.5 * span, 7.5 * span);  // 50 x the history's steps
         // Trial deflections about the committed one: below, equal, above, and random.
-        for (double x : {d, 0.999 * d, 1.001 * d, d - 1e-6, d + 1e-6, probe(rng), probe(rng)}) {
+        for (double x : {d, 0.999 * d, 1.001 * d, d - 1e-6, d + 1e-6, probe(), probe()}) {
           const double got = static_force(c, s, x), want = ref_static(c, s, x);
           ASSERT_TRUE(same_bits(got, want)) << "branch " << static_cast<int>(s.branch) << " at " << x << ": " << got
                                             << " vs " << want;
-          const double rate = step(rng) * 50.0;
+          const double rate = rate_dist(rate_rng);
           ASSERT_TRUE(same_bits(contact_force(c, s, x, rate), std::max(0.0, want * (1.0 + c.rate_coefficient * rate))));
           ++checked;
         }
-      }
-    }
-  }
+      });
   EXPECT_GT(checked, 50000);
   for (int n : branch_seen) EXPECT_GT(n, 100);  // every branch exercised
 }

@@ -13,22 +13,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <vector>
 
+#include "../same_bits.hpp"
 #include "contact/contact_forces.hpp"
 
 namespace seatsim {
 namespace lazy_motion_test {
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
-template <class M>
-bool same_bits(const M& a, const M& b) {
-  for (Eigen::Index i = 0; i < a.size(); ++i)
-    if (!same_bits(a.data()[i], b.data()[i])) return false;
-  return true;
-}
+using test::same_bits;
 bool same_motion(const RigidMotion& a, const RigidMotion& b) {
   return same_bits(a.position, b.position) && same_bits(a.rotation, b.rotation) && same_bits(a.velocity, b.velocity) &&
          same_bits(a.angular_velocity, b.angular_velocity);
