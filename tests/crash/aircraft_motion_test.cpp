@@ -11,6 +11,7 @@
 #include <cstring>
 #include <limits>
 
+#include "../same_bits.hpp"
 #include "crash/aircraft_motion.hpp"
 #include "crash/pulse.hpp"
 
@@ -59,7 +60,7 @@ Reference general_rk4(const CrashModel& m, double t_end, double dt) {
   return r;
 }
 
-bool same_bits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
+using seatsim::test::same_bits;
 
 CrashModel sled(double peak_g, double duration, double v0) {
   PulseSpec s;

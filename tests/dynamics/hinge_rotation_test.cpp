@@ -7,13 +7,14 @@
 #include <limits>
 #include <random>
 
+#include "../same_bits.hpp"
 #include "dynamics/hinge_rotation.hpp"
 #include "math/rotation.hpp"
 
 namespace seatsim {
 namespace hinge_rotation_test {
 
-bool same_bits(const Mat3& a, const Mat3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 9) == 0; }
+using seatsim::test::same_bits;
 
 Mat3 from_sine_cosine(double a) {
   double s, c;

@@ -8,9 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <random>
 
+#include "../same_bits.hpp"
 #include "dynamics/joint_resistance.hpp"
 #include "math/rotation.hpp"
 #include "occupant/builtin_occupants.hpp"
@@ -36,7 +36,7 @@ VecV full_path_resistance(const OccupantModel& model, const OccupantData& d) {
   return out;
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+using seatsim::test::same_bits;
 
 // Sets ball joint jt to the rotation angle * axis, quaternion scaled by `scale` (negative: the
 // other hemisphere).

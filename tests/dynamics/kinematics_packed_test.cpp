@@ -8,6 +8,7 @@
 
 #include <cstring>
 
+#include "../same_bits.hpp"
 #include "dynamics/kinematics.hpp"
 #include "dynamics/spatial.hpp"
 #include "math/rotation.hpp"
@@ -78,10 +79,7 @@ void reference_kinematics(const OccupantModel& model, OccupantData& d) {
 }
 // ---- end of the old kinematics ----
 
-template <typename M>
-bool same_bits(const M& a, const M& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
-}
+using seatsim::test::same_bits;
 
 // Compares every output; returns the number of compared doubles.
 int expect_same_kinematics(const OccupantModel& m, const OccupantData& state, const char* what) {

@@ -6,6 +6,7 @@
 
 #include <cstring>
 
+#include "../same_bits.hpp"
 #include "dynamics/kinematics.hpp"
 #include "dynamics/lanes4.hpp"
 #include "test_model.hpp"
@@ -13,7 +14,7 @@
 namespace seatsim {
 namespace limb_packs_test {
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+using seatsim::test::same_bits;
 
 // Compares every packed value with its per-segment original; returns the number compared.
 int expect_packs_match(const OccupantModel& m, const OccupantData& d, const char* what) {

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <random>
 
+#include "../same_bits.hpp"
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/kinematics.hpp"
 #include "dynamics/lanes4.hpp"
@@ -92,10 +93,7 @@ void reference_accelerations_and_reactions(const OccupantModel& model, OccupantD
 
 // ---- end of the old RNEA ----
 
-template <typename M>
-bool same_bits(const M& a, const M& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
-}
+using seatsim::test::same_bits;
 
 // A random state (speed scale `speed`) with its kinematics and a random external wrench on
 // every segment drawn from rng (which the caller goes on drawing from).

@@ -4,10 +4,10 @@
 // cases whose fit ends in a round-off cycle (those run every pass).
 #include <gtest/gtest.h>
 
-#include <bit>
 #include <cstdint>
 #include <string>
 
+#include "../same_bits.hpp"
 #include "contact/contact_model.hpp"
 #include "dynamics/kinematics.hpp"
 #include "occupant/builtin_occupants.hpp"
@@ -49,10 +49,7 @@ struct Settled {
   }
 };
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-bool same_bits(const Vec3& a, const Vec3& b) {
-  return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z());
-}
+using seatsim::test::same_bits;
 
 // What the fit hands the crash: free lengths, contact points, splits, buckle, and the forces.
 void expect_same_fit(const Model& ma, const SimData& da, const Model& mb, const SimData& db, const std::string& what) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../same_bits.hpp"
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/kinematics.hpp"
 #include "integrate/integrate.hpp"
@@ -29,9 +30,7 @@ namespace evaluation_memo_test {}  // file-local (a named namespace: the tests b
 using namespace evaluation_memo_test;
 namespace evaluation_memo_test {
 
-bool same_bits(const SimState& a, const SimState& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(double) * kStateSize) == 0;
-}
+using seatsim::test::same_bits;
 
 // A case's model and a SimData at the start of its crash, as run_simulation starts it (without
 // the settle: the placed posture, the crash's initial velocity, the belts fitted).
