@@ -215,13 +215,11 @@ void reevaluate_occupant_loads(const Model& m, SimData& d, double t) {
   }
 }
 
-// Largest deflection for the small-displacement rule: from the undeformed geometry, or with a
-// floor-deformation preload from the supports' rigid motion under it.
+// Largest deflection for the small-displacement rule: from the undeformed geometry (a zero
+// rigid motion: subtracting zeros leaves each norm as it was), or with a floor-deformation
+// preload from the supports' rigid motion under it.
 double largest_deflection(const SeatStructureModel& ss, const SeatState& st) {
-  if (ss.floor_deformation.present) return largest_deflection_from(*ss.fe, st, ss.floor_deformation.rigid);
-  double largest = 0.0;
-  for (Eigen::Index j = 0; j < st.displacement.size(); j += 6) largest = std::max(largest, st.displacement.segment<3>(j).norm());
-  return largest;
+  return largest_deflection_from(*ss.fe, st, ss.floor_deformation.present ? ss.floor_deformation.rigid : SupportRigidMotion{});
 }
 
 // The test-2 floor-deformation preload: the seat, unloaded, taken event to event to the full
