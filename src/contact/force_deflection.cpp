@@ -8,25 +8,6 @@ namespace seatsim {
 
 namespace {
 
-// Fourth-order unloading curve of Fig. 4 through (du, Fu) and the origin: F = Fu (d/du)^4
-// (data.md §5.2, the simplest such curve). Clamped to the loading curve: where the loading curve
-// is stiffer than 4 Fu/du (just past point 2 of a convex curve) the bare quartic would rise
-// above it and the loop would return more work than it absorbed.
-double unloading_force(const ForceDeflectionCurve& c, double du, double fu, double d) {
-  if (d <= 0.0 || du <= 0.0) return 0.0;
-  const double r = d / du;
-  const double r2 = r * r;
-  return std::min(fu * r2 * r2, loading_force(c, d));
-}
-
-// Reloading line from (dr, Fr) towards the point where the loading curve was left, (dc, L(dc)),
-// followed until it meets the loading curve: below dc the lower of line and curve, from dc on the
-// curve itself. fc = L(dc), passed in (ForceDeflectionState::curve_force, or computed).
-double reloading_force(const ForceDeflectionCurve& c, double dr, double fr, double dc, double fc, double d) {
-  if (d >= dc || dc <= dr) return loading_force(c, d);
-  const double line = fr + (fc - fr) * (d - dr) / (dc - dr);
-  return std::min(std::max(line, 0.0), loading_force(c, d));
-}
 double reloading_force(const ForceDeflectionCurve& c, const ForceDeflectionState& s, double d) {
   const double dc = s.curve_deflection;
   if (d >= dc || dc <= s.reload_deflection) return loading_force(c, d);

@@ -56,6 +56,27 @@ inline double loading_force(const ForceDeflectionCurve& c, double d) {
   return f[1] + (f[2] - f[1]) * (d - x[1]) / (x[2] - x[1]);
 }
 
+// Fourth-order unloading curve of Fig. 4 through (du, Fu) and the origin: F = Fu (d/du)^4
+// (data.md §5.2, the simplest such curve). Clamped to the loading curve: where the loading curve
+// is stiffer than 4 Fu/du (just past point 2 of a convex curve) the bare quartic would rise
+// above it and the loop would return more work than it absorbed.
+[[gnu::always_inline]] inline double unloading_force(const ForceDeflectionCurve& c, double du, double fu, double d) {
+  if (d <= 0.0 || du <= 0.0) return 0.0;
+  const double r = d / du;
+  const double r2 = r * r;
+  return std::min(fu * r2 * r2, loading_force(c, d));
+}
+
+// Reloading line from (dr, Fr) towards the point where the loading curve was left, (dc, L(dc)),
+// followed until it meets the loading curve: below dc the lower of line and curve, from dc on the
+// curve itself. fc = L(dc), passed in (ForceDeflectionState::curve_force, or computed).
+[[gnu::always_inline]] inline double reloading_force(const ForceDeflectionCurve& c, double dr, double fr, double dc, double fc,
+                                                    double d) {
+  if (d >= dc || dc <= dr) return loading_force(c, d);
+  const double line = fr + (fc - fr) * (d - dr) / (dc - dr);
+  return std::min(std::max(line, 0.0), loading_force(c, d));
+}
+
 // static_force off the loading curve (unloading, reloading, or unloading from beyond point 2),
 // d > 0. Out of line: inlined into the belts' section solve it cost the wrap's registers there.
 double hysteresis_force(const ForceDeflectionCurve&, const ForceDeflectionState&, double deflection);
@@ -128,18 +149,8 @@ inline StaticForceBranch resolve_static_force(const ForceDeflectionCurve& c, con
 // Always inlined: out of line its call cost about what it saves (~5M instructions on cami-sled).
 [[gnu::always_inline]] inline double static_force(const ForceDeflectionCurve& c, const StaticForceBranch& b, double d) {
   if (d <= 0.0) return 0.0;
-  if (d < b.below) {
-    // hysteresis_force's unloading_force.
-    if (b.unload_deflection <= 0.0) return 0.0;
-    const double r = d / b.unload_deflection;
-    const double r2 = r * r;
-    return std::min(b.unload_force * r2 * r2, loading_force(c, d));
-  }
-  // hysteresis_force's reloading_force (the loading curve from curve_deflection on).
-  const double dc = b.curve_deflection, dr = b.reload_deflection;
-  if (d >= dc || dc <= dr) return loading_force(c, d);
-  const double line = b.reload_force + (b.curve_force - b.reload_force) * (d - dr) / (dc - dr);
-  return std::min(std::max(line, 0.0), loading_force(c, d));
+  if (d < b.below) return unloading_force(c, b.unload_deflection, b.unload_force, d);
+  return reloading_force(c, b.reload_deflection, b.reload_force, b.curve_deflection, b.curve_force, d);
 }
 
 // Eq. (3): Fs (1 + C rate), never negative (a cushion only pushes, a webbing only pulls).
