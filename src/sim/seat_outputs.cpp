@@ -20,6 +20,12 @@ const std::string& node_name(const Model& m, int n) {
 
 json vec(const Vec3& v) { return json::array({v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}); }
 
+// Why a seat collapsed: its deflection left the small-displacement range, or its tangent is singular.
+const char* collapse_reason(bool out_of_range) {
+  return out_of_range ? "a deflection passed a tenth of the seat's size (beyond the small-displacement analysis)"
+                      : "mechanism (singular tangent stiffness)";
+}
+
 // summary.json seat.floor_deformation: the preload as applied and what it did to the seat.
 json floor_deformation_summary(const Model& m, const SeatCouplingData& sd) {
   const SeatStructureModel& ss = m.seat_structure;
@@ -51,10 +57,7 @@ json floor_deformation_summary(const Model& m, const SeatCouplingData& sd) {
   s["floor_reactions"] = reactions;
   s["floor_reactions_note"] = "floor on seat at the end of the preload, before the occupant is seated, aircraft axes";
   s["collapsed"] = p.collapsed;
-  if (p.out_of_range)
-    s["collapse_reason"] = "a deflection passed a tenth of the seat's size (beyond the small-displacement analysis)";
-  else if (p.collapsed)
-    s["collapse_reason"] = "mechanism (singular tangent stiffness)";
+  if (p.collapsed) s["collapse_reason"] = collapse_reason(p.out_of_range);
   if (p.status == SeatUpdateStatus::EventLimit) s["event_limit"] = true;
   return s;
 }
@@ -122,10 +125,7 @@ json seat_summary(const Model& m, const SimData& d) {
     s["collapsed"] = sd.collapsed;
     if (sd.collapsed) s["collapse_time_s"] = sd.collapse_time;
     const char* phase = sd.preload.collapsed ? " in the floor-deformation preload" : "";
-    if (sd.deflection_out_of_range)
-      s["collapse_reason"] = fmt::format("a deflection passed a tenth of the seat's size (beyond the small-displacement analysis){}", phase);
-    else if (sd.collapsed)
-      s["collapse_reason"] = fmt::format("mechanism (singular tangent stiffness){}", phase);
+    if (sd.collapsed) s["collapse_reason"] = fmt::format("{}{}", collapse_reason(sd.deflection_out_of_range), phase);
     s["plastic_hinges"] = st.plastic_hinge_count;
     s["plastic_work_J"] = st.plastic_work;
     s["load_work_J"] = st.external_work;  // work of the occupant's loads on the structure
