@@ -9,9 +9,11 @@ description: >-
 simulation:
   duration: 0.2 s          # covers the pulse (0.1 s) and the occupant's rebound
   output_interval: 0.5 ms
-  # The paper used Adams-Moulton; both integrators complete this case and agree within 0.1 %
-  # (docs/validation.md "Numerical convergence"), at about the same cost (docs/performance.md).
-  integrator: dormand_prince
+  # The paper's Adams-Moulton (the program's default). On this case it is the better of the two:
+  # tightening its tolerance tenfold moves every peak by at most 0.6 % (femur left 5 %) over 10
+  # round-off-perturbed runs, against 1.1 % (lumbar tension) for Dormand-Prince, with ~23 % fewer
+  # evaluations (docs/validation.md "Numerical convergence", session 14; docs/performance.md).
+  integrator: adams_moulton
 crash:
   pulse:
     shape: half_sine       # "approximately a half-sine wave" (paper)

@@ -169,6 +169,11 @@ class DormandPrinceStepper {
   void carry_outputs() {
     if constexpr (kStageOutputs) g_[0] = g_[6];
   }
+  // The first stage's outputs given by a caller that keeps them (the Adams method, whose starter
+  // this is: adams_moulton.hpp).
+  void set_start_outputs(const Outputs& g) {
+    if constexpr (kStageOutputs) g_[0] = g;
+  }
 
   // One-step method: no history to start or to update.
   void restart(double /*t*/, const State& /*f*/) {}

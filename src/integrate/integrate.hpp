@@ -2,8 +2,8 @@
 // The time-integration driver: advances an OdeSystem from t0 to t_end with the method the case
 // chooses, calling project() and accept() once per accepted step and the observer after them
 // (and, if it has before_accept(), also between project() and accept()). A stepper with
-// kProjectsEndState (Dormand-Prince) projects each trial's end state itself, before its last
-// derivative evaluation there; the driver then leaves y as the stepper gave it.
+// kProjectsEndState (Dormand-Prince, Adams-Moulton, RK4) projects the trial's end state itself,
+// before its last derivative evaluation there; the driver then leaves y as the stepper gave it.
 // No heap allocation after the buffers are sized at the start (fixed-size Eigen states when
 // System::kSize is fixed); no exceptions or printing inside the step loop. Deterministic: the
 // result depends only on the inputs.

@@ -1,6 +1,7 @@
 #pragma once
 // Settings and outcome of a time integration (methods of the paper's "Solution Procedure":
-// Adams-Moulton predictor-corrector started by classical RK4, plus Dormand-Prince 5(4)).
+// Adams-Moulton predictor-corrector, started here by Dormand-Prince steps where the paper used
+// classical RK4, plus Dormand-Prince 5(4) and RK4 alone).
 // Units: times and steps in s; tolerances in the units of each state component.
 #include <string>
 #include <string_view>

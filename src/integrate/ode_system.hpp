@@ -19,9 +19,10 @@ using StateOf = Eigen::Matrix<double, S::kSize, 1>;
 //    (the integrators count calls). History-dependent parts (contact and belt hysteresis) are
 //    frozen within a step and change only in accept().
 //  - project(y): puts y back on its constraint manifold (renormalises quaternions); the state
-//    accept() receives is projected. Adams-Moulton and RK4 call it once after each accepted step,
-//    before accept(); Dormand-Prince calls it on every trial's end state, accepted or not, before
-//    the FSAL evaluation there (dormand_prince.hpp). So it must be a pure function of y.
+//    accept() receives is projected. Dormand-Prince calls it on every trial's end state, accepted
+//    or not, before the FSAL evaluation there (dormand_prince.hpp); Adams-Moulton and RK4 on a
+//    passing trial's end state, before f is evaluated there; the driver on the other methods'
+//    accepted states (Chebyshev RKC), before accept(). So it must be a pure function of y.
 //  - accept(t, y): called once after each accepted step with the projected state; commits the
 //    hysteresis states. It may return void, or bool: true says the derivative at (t, y) changed
 //    discontinuously (a contact closed, a hinge formed), so the integrator re-evaluates f there

@@ -3,6 +3,8 @@
 // of Sec. II.1): the paper's starter for the Adams-Moulton method, usable alone. Error control
 // by step doubling: one step of h against two of h/2; by Richardson extrapolation the error of
 // the two half steps is (y_half - y_full) / (2^4 - 1) (Hairer I, Sec. II.4, Eq. (4.4)).
+// A passing step's end state is projected (System::project) before f is evaluated there, as in
+// the other methods (kProjectsEndState; adams_moulton.hpp).
 #include <cmath>
 
 #include "integrate/counted_derivative.hpp"
@@ -30,6 +32,7 @@ template <OdeSystem System>
 class RungeKutta4Stepper {
  public:
   using State = StateOf<System>;
+  static constexpr bool kProjectsEndState = true;  // integrate.hpp: no project() after the step
 
   RungeKutta4Stepper(const IntegratorSettings& s, Eigen::Index n)
       : fixed_(s.fixed_step), norm_(s, n), k2_(State::Zero(n)), k3_(State::Zero(n)),
@@ -55,6 +58,7 @@ class RungeKutta4Stepper {
     }
     trial.finite = std::isfinite(trial.error) && y_new_.allFinite();
     if (trial.finite && (fixed_ || trial.error <= 1.0)) {
+      rhs.system.project(y_new_);
       rhs(t + h, y_new_, f_new_);
       trial.finite = f_new_.allFinite();
     }

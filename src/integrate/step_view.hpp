@@ -28,8 +28,8 @@ class StepView {
 
   // State at time t_prev() <= time <= t() (outside: polynomial extrapolation, avoid). At
   // time == t() returns y() exactly (the projected state); inside, the method's interpolant.
-  // Dormand-Prince's ends at the projected state itself; Adams-Moulton's and RK4's carry the
-  // unprojected end value (differs from y() by the projection, ~ tolerance).
+  // Dormand-Prince's, Adams-Moulton's and RK4's end at the projected state itself; Chebyshev
+  // RKC's carries the unprojected end value (differs from y() by the projection, ~ tolerance).
   void interpolate(double time, State& out) const {
     if (time == t_) {
       out = *y_;

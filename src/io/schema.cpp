@@ -118,8 +118,8 @@ Field simulation_section() {
           positive(quantity("output_interval", dim::kTime, "0.5 ms",
                             "Interval of the rows of channels.csv (criteria use their own 20 kHz record).")),
           choice("integrator", {"adams_moulton", "dormand_prince"}, "adams_moulton",
-                 "Adams-Moulton predictor-corrector started by RK4 (the paper's), or embedded "
-                 "Dormand-Prince 5(4)."),
+                 "Adams-Moulton predictor-corrector (the paper's method; started by Dormand-Prince "
+                 "steps, where the paper used RK4), or embedded Dormand-Prince 5(4)."),
           section("time_step", "Integration step bounds.",
                   {
                       positive(quantity("initial", dim::kTime, "10 us", "First step.")),

@@ -167,8 +167,8 @@ void evaluate_outputs(const Model& m, SimData& d, double t, const SimState& y) {
 }
 
 // The crash's system: SimSystem, plus the injury record's channels after every derivative
-// evaluation (stage outputs, integrate/ode_system.hpp), which Dormand-Prince interpolates for the
-// Recorder's 20 kHz samples. `enabled` false (RunOptions::evaluate_injury_samples) leaves them
+// evaluation (stage outputs, integrate/ode_system.hpp), which Dormand-Prince and Adams-Moulton
+// interpolate for the Recorder's 20 kHz samples. `enabled` false (RunOptions::evaluate_injury_samples) leaves them
 // out and the Recorder evaluates each sample instead.
 struct CrashSystem : SimSystem {
   using Outputs = InjurySample;
@@ -448,7 +448,10 @@ RunOutput run_simulation(const Model& model_in, const RunOptions& opt) {
   Recorder rec{m, d, out_d, opt, table, injury_record, n_rows, n_injury};
   rec.wall0 = wall0;
   rec.bounds = instability_bounds(m);
-  rec.interpolate_samples = !opt.evaluate_injury_samples && settings.method == IntegrationMethod::dormand_prince;
+  // Dormand-Prince interpolates its stages' outputs, Adams-Moulton its accepted points'
+  // (integrate/adams_moulton.hpp); fixed-step RK4 has no interpolant of them.
+  rec.interpolate_samples = !opt.evaluate_injury_samples && (settings.method == IntegrationMethod::dormand_prince ||
+                                                             settings.method == IntegrationMethod::adams_moulton);
   IntegrationResult result;
   if (out.status == RunStatus::completed) {
     rec.record_until(0.0, [&](double, SimState& yy) { yy = y; });

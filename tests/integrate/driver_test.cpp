@@ -126,9 +126,10 @@ TEST(Driver, ObserverFalseStopsRun) {
 
 // accept() exactly once per accepted step, never for a rejected one, after project(): the
 // accept times must be the observer's step ends, one to one, in order, and the run must have had
-// rejections for this to mean anything. Adams-Moulton and RK4 project once per accepted step,
-// just before accept(); Dormand-Prince projects every trial's end state before its FSAL
-// evaluation (dormand_prince.hpp), so once per trial, accepted or rejected.
+// rejections for this to mean anything. RK4 projects once per accepted step (a passing trial's
+// end state, before its last evaluation); Dormand-Prince every trial's end state before its FSAL
+// evaluation (dormand_prince.hpp), so once per trial, accepted or rejected; Adams-Moulton its
+// passing Adams trials and every starting (Dormand-Prince) trial.
 struct RecordingOrbit : KeplerOrbit {
   int project_calls = 0;
   int pending_projects = 0;
@@ -165,9 +166,13 @@ TEST(Driver, ProjectAndAcceptCalledOncePerAcceptedStepOnly) {
     const IntegrationResult r = integrate(system, s, 0.0, system.exact(0.0), 4.0 * kPi, obs);
     ASSERT_EQ(r.status, IntegrationStatus::completed);
     EXPECT_GT(r.rejected_steps, 0) << to_string(m);
-    const bool per_trial = m == IntegrationMethod::dormand_prince;
-    EXPECT_EQ(system.project_calls, per_trial ? r.steps + r.rejected_steps : r.steps) << to_string(m);
-    if (!per_trial) {
+    if (m == IntegrationMethod::dormand_prince) {
+      EXPECT_EQ(system.project_calls, r.steps + r.rejected_steps) << to_string(m);
+    } else if (m == IntegrationMethod::adams_moulton) {
+      EXPECT_GE(system.project_calls, r.steps) << to_string(m);
+      EXPECT_LE(system.project_calls, r.steps + r.rejected_steps) << to_string(m);
+    } else {
+      EXPECT_EQ(system.project_calls, r.steps) << to_string(m);
       EXPECT_EQ(system.most_pending, 1) << to_string(m);
     }
     EXPECT_EQ(static_cast<long>(system.accept_times.size()), r.steps);

@@ -1,7 +1,9 @@
 // Dormand-Prince projects each trial's end state before its FSAL evaluation
 // (dormand_prince.hpp): the state accept() receives is projected exactly once, and the system's
 // last derivative evaluation before accept() was at exactly that (t, y) (sim/step.cpp's
-// accept_step reuses that evaluation). The other methods keep project() after the step.
+// accept_step reuses that evaluation). Adams-Moulton and RK4 do the same for a passing trial,
+// before its last evaluation (session 14; the Adams method's starting steps are Dormand-Prince
+// steps, projected on every trial).
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -80,14 +82,22 @@ TEST(ProjectedFsal, DormandPrinceAcceptsAtItsLastEvaluation) {
   EXPECT_NEAR(y_end[1], std::sin(6.0), 1e-7);
 }
 
-TEST(ProjectedFsal, OtherMethodsProjectOnceAfterTheStep) {
+TEST(ProjectedFsal, AdamsMoultonAndRk4AcceptAtTheirLastEvaluation) {
   for (auto m : {IntegrationMethod::adams_moulton, IntegrationMethod::runge_kutta4}) {
     TurningUnitVector system;
     NullObserver obs;
     TurningUnitVector::State y_end;
     const IntegrationResult r = integrate(system, settings(m), 0.0, TurningUnitVector::State(1.0, 0.0), 2.0, obs, y_end);
     ASSERT_EQ(r.status, IntegrationStatus::completed) << to_string(m);
-    EXPECT_EQ(system.projects, r.steps) << to_string(m);
+    ASSERT_GT(r.rejected_steps, 0) << to_string(m);
+    EXPECT_GE(system.accepts_at_last_evaluation, r.steps - 1) << to_string(m);
+    // RK4 projects passing trials only; the Adams method also its rejected starting trials.
+    if (m == IntegrationMethod::runge_kutta4) {
+      EXPECT_EQ(system.projects, r.steps) << to_string(m);
+    } else {
+      EXPECT_GE(system.projects, r.steps) << to_string(m);
+      EXPECT_LE(system.projects, r.steps + r.rejected_steps) << to_string(m);
+    }
     EXPECT_EQ(system.accepts_projected_once, r.steps) << to_string(m);
     EXPECT_LT(system.worst_norm_error, 4e-16) << to_string(m);
     EXPECT_NEAR(y_end[0], std::cos(6.0), 1e-6) << to_string(m);

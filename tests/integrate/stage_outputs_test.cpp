@@ -1,9 +1,12 @@
 // Stage outputs (integrate/ode_system.hpp): Dormand-Prince's interpolation of quantities
 // g(t, y) read from each derivative evaluation, as the time derivative of its continuous
-// extension applied to the quadrature z' = g. Independent answers: the closed-form Kepler orbit
-// (g evaluated on the exact solution), the derivative of the state's own dense output (for g = f
-// the two are one formula), and the order of the extension: Hairer's DOPRI5 extension has local
-// error O(h^5) (Hairer, Norsett & Wanner I, Sec. II.6), so its time derivative is O(h^4).
+// extension applied to the quadrature z' = g, and Adams-Moulton's, the cubic through g at the
+// step's end and the last three accepted points (its starting steps: Dormand-Prince's).
+// Independent answers: the closed-form Kepler orbit (g evaluated on the exact solution), the
+// derivative of the state's own dense output (for g = f the two are one formula), and the order
+// of each: Hairer's DOPRI5 extension has local error O(h^5) (Hairer, Norsett & Wanner I, Sec.
+// II.6), so its time derivative is O(h^4); a cubic through four points is O(h^4) in the spacing,
+// the order of ABM4's global error.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -41,10 +44,10 @@ struct OutputErrors {
   double interior = 0.0, at_ends = 0.0;
 };
 
-OutputErrors output_errors(double h, double t_end) {
+OutputErrors output_errors(IntegrationMethod method, double h, double t_end) {
   KeplerWithOutputs system;
   IntegratorSettings s;
-  s.method = IntegrationMethod::dormand_prince;
+  s.method = method;
   s.fixed_step = true;
   s.h_initial = s.h_max = h;
   s.h_min = 1e-14;
@@ -71,15 +74,21 @@ OutputErrors output_errors(double h, double t_end) {
 
 TEST(StageOutputs, InterpolatedOutputsConvergeAtFourthOrderOnKeplerOrbit) {
   const double period = 2.0 * kPi;
-  const OutputErrors e1 = output_errors(period / 100, period);
-  const OutputErrors e2 = output_errors(period / 200, period);
-  const OutputErrors e3 = output_errors(period / 400, period);
-  EXPECT_NEAR(std::log2(e1.interior / e2.interior), 4.0, 0.4);
-  EXPECT_NEAR(std::log2(e2.interior / e3.interior), 4.0, 0.4);
-  EXPECT_LT(e3.interior, 1e-6);
-  // At a step's end the value is the end stage's own g(t, y) (FSAL: evaluated at the state the
-  // step commits), bit for bit.
-  EXPECT_EQ(e1.at_ends, 0.0);
+  // The error against the exact orbit includes the state's global error, which for ABM4 (error
+  // constant 19/270 of the predictor-corrector gap, against DOPRI5's extrapolated fifth order) is
+  // asymptotic only from ~400 steps a period (ratios 2.8, 3.6, 3.8, 3.9 from 100 to 1600 steps).
+  for (const auto method : {IntegrationMethod::dormand_prince, IntegrationMethod::adams_moulton}) {
+    const double n = method == IntegrationMethod::dormand_prince ? 100 : 400;
+    const OutputErrors e1 = output_errors(method, period / n, period);
+    const OutputErrors e2 = output_errors(method, period / (2 * n), period);
+    const OutputErrors e3 = output_errors(method, period / (4 * n), period);
+    EXPECT_NEAR(std::log2(e1.interior / e2.interior), 4.0, 0.4) << to_string(method);
+    EXPECT_NEAR(std::log2(e2.interior / e3.interior), 4.0, 0.4) << to_string(method);
+    EXPECT_LT(e3.interior, method == IntegrationMethod::dormand_prince ? 1e-6 : 2e-6) << to_string(method);
+    // At a step's end the value is the end evaluation's own g(t, y) (evaluated at the state the
+    // step commits), bit for bit.
+    EXPECT_EQ(e1.at_ends, 0.0) << to_string(method);
+  }
 }
 
 // Outputs equal to the derivative itself: then the interpolated outputs are d/dt of the state's
@@ -141,10 +150,13 @@ struct JumpingOutput {
   void outputs(Outputs& g) const { g[0] = offset_evaluated; }
 };
 
-TEST(StageOutputs, StartOutputsAreTakenAgainAfterACommitThatChangesThem) {
+// For Adams-Moulton the fourth step is its first Adams step (three starting steps before it).
+class StartOutputs : public ::testing::TestWithParam<IntegrationMethod> {};
+
+TEST_P(StartOutputs, AreTakenAgainAfterACommitThatChangesThem) {
   JumpingOutput system;
   IntegratorSettings s;
-  s.method = IntegrationMethod::dormand_prince;
+  s.method = GetParam();
   s.fixed_step = true;
   s.h_initial = s.h_max = 0.1;
   struct Observer {
@@ -169,8 +181,11 @@ TEST(StageOutputs, StartOutputsAreTakenAgainAfterACommitThatChangesThem) {
   EXPECT_NEAR(obs.start_of_fourth, 10.0, 1e-6);
 }
 
-// The other methods do not interpolate stage outputs: an observer falls back to evaluating.
-TEST(StageOutputs, OnlyDormandPrinceInterpolatesThem) {
+INSTANTIATE_TEST_SUITE_P(StageOutputs, StartOutputs,
+                         ::testing::Values(IntegrationMethod::dormand_prince, IntegrationMethod::adams_moulton));
+
+// RK4 does not interpolate stage outputs: an observer falls back to evaluating.
+TEST(StageOutputs, DormandPrinceAndAdamsMoultonInterpolateThem) {
   for (auto m : {IntegrationMethod::adams_moulton, IntegrationMethod::runge_kutta4, IntegrationMethod::dormand_prince}) {
     KeplerWithOutputs system;
     IntegratorSettings s;
@@ -185,7 +200,7 @@ TEST(StageOutputs, OnlyDormandPrinceInterpolatesThem) {
       }
     } obs;
     integrate(system, s, 0.0, system.exact(0.0), 0.1, obs);
-    EXPECT_EQ(obs.interpolates, m == IntegrationMethod::dormand_prince) << to_string(m);
+    EXPECT_EQ(obs.interpolates, m != IntegrationMethod::runge_kutta4) << to_string(m);
   }
 }
 

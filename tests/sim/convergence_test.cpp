@@ -64,38 +64,51 @@ void expect_within(const std::map<std::string, double>& a, const std::map<std::s
   }
 }
 
+// The case runs Adams-Moulton (the paper's method, cases/cami-sled.yaml); Dormand-Prince, the
+// program's default, is held to the same check.
 TEST(Convergence, CamiSledPeaksWithinOnePercentOnTighteningAndBetweenIntegrators) {
   const Model m = compile_model(load_case(std::string(SEATSIM_SOURCE_DIR) + "/cases/cami-sled.yaml"));
+  ASSERT_EQ(m.sim.integrator, "adams_moulton");
+  ASSERT_EQ(m.sim.rtol, 1e-6);
+  const auto am6 = peaks(m, "adams_moulton", 1e-6);
+  const auto am7 = peaks(m, "adams_moulton", 1e-7);
   const auto dp6 = peaks(m, "dormand_prince", 1e-6);
   const auto dp7 = peaks(m, "dormand_prince", 1e-7);
-  const auto am7 = peaks(m, "adams_moulton", 1e-7);
+  expect_within(am6, am7, "Adams-Moulton 1e-6 -> 1e-7");
   expect_within(dp6, dp7, "Dormand-Prince 1e-6 -> 1e-7");
-  expect_within(dp7, am7, "Dormand-Prince vs Adams-Moulton at 1e-7");
+  expect_within(am7, dp7, "Adams-Moulton vs Dormand-Prince at 1e-7");
 }
 
-// The 20 kHz injury record from the stage outputs interpolated by Dormand-Prince's continuous
-// extension (the default, run.cpp CrashSystem) against a second method: the whole system
-// evaluated at every sample's interpolated state. The interpolant's error is O(h^4) in the step
-// (dense_output_test.cpp): here every figure agrees within 0.1 %, far inside the 1 % the
-// tolerance study allows (on cami-sled the largest difference is 0.03 %, the neck's 76 N
-// compression). The steps are the same (the outputs do not feed back), so channels.csv, whose
-// rows are evaluated either way, is the same bit for bit.
-TEST(Convergence, StageInterpolatedInjuryRecordAgreesWithEvaluatedSamples) {
+// The 20 kHz injury record from the interpolated stage outputs (run.cpp CrashSystem; Dormand-
+// Prince: its continuous extension, Adams-Moulton: the cubic through its accepted points,
+// integrate/adams_moulton.hpp) against a second method: the whole system evaluated at every
+// sample's interpolated state, each method against its own. The interpolants' error is O(h^4)
+// (stage_outputs_test.cpp): every figure agrees far inside the 1 % the tolerance study allows.
+// The steps are the same (the outputs do not feed back), so channels.csv, whose rows are
+// evaluated either way, is the same bit for bit.
+class InjuryRecord : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(InjuryRecord, StageInterpolatedAgreesWithEvaluatedSamples) {
   const Model m = compile_model(load_case(std::string(SEATSIM_SOURCE_DIR) + "/cases/cami-sled.yaml"));
   RunOptions evaluated;
   evaluated.evaluate_injury_samples = true;
   RunOutput a, b;
-  const auto interpolated_peaks = peaks(m, "dormand_prince", m.sim.rtol, {}, &a);
-  const auto evaluated_peaks = peaks(m, "dormand_prince", m.sim.rtol, evaluated, &b);
+  const auto interpolated_peaks = peaks(m, GetParam(), m.sim.rtol, {}, &a);
+  const auto evaluated_peaks = peaks(m, GetParam(), m.sim.rtol, evaluated, &b);
   EXPECT_EQ(a.summary["solver"]["injury_samples"], "stage_interpolated");
   EXPECT_EQ(b.summary["solver"]["injury_samples"], "evaluated");
-  expect_within(interpolated_peaks, evaluated_peaks, "interpolated vs evaluated samples", 0.001, 0.001);
+  // Adams-Moulton's cubic spans its last three steps (~0.4 ms on cami-sled) where DP's extension
+  // spans one: its largest difference is 0.14 % (femur right, a peak of ~0.6 ms), DP's 0.07 %.
+  const double limit = GetParam() == "adams_moulton" ? 0.0025 : 0.001;
+  expect_within(interpolated_peaks, evaluated_peaks, "interpolated vs evaluated samples", limit, limit);
   EXPECT_EQ(a.summary["solver"]["rhs_evaluations"], b.summary["solver"]["rhs_evaluations"]);
   // Bit for bit (memcmp: a column without a value holds NaN, which == would call different).
   ASSERT_EQ(a.channels.values.size(), b.channels.values.size());
   EXPECT_EQ(std::memcmp(a.channels.values.data(), b.channels.values.data(), a.channels.values.size() * sizeof(double)), 0)
       << "the evaluated rows of channels.csv";
 }
+
+INSTANTIATE_TEST_SUITE_P(Convergence, InjuryRecord, ::testing::Values("dormand_prince", "adams_moulton"));
 
 }  // namespace convergence_test
 }  // namespace seatsim
