@@ -211,11 +211,13 @@ class AdamsMoultonStepper {
     push_point(t, f, g_start_);
   }
 
-  // Local error O(h^5). Two rejections in a row usually mean the history straddles a sudden
-  // change of f (contact onset); a restart by the starter then discards it.
+  // Local error O(h^5). Three rejections in a row mean the history straddles a sudden change of
+  // f (contact onset) that a shorter step does not get past; a restart by the starter then
+  // discards it. (Two, until session 14: on cami-sled 39 restarts, ~120 starting steps, and the
+  // count of calls fell 13 % with three and the retry below; four or never gave the same.)
   double propose(double h, double error, bool accepted) {
     if (fixed_) return h;
-    if (!accepted && !starting_ && ++rejections_in_row_ >= 2) {
+    if (!accepted && !starting_ && ++rejections_in_row_ >= 3) {
       const double t = t_hist(0);
       count_ = 0;
       push_point(t, f_hist(0), g_hist(0));
@@ -224,6 +226,9 @@ class AdamsMoultonStepper {
     // The starter keeps its step (no growth): a one-step method's error constant is far smaller
     // than ABM4's (Milne: 19/270 of the predictor-corrector gap), so a step it would grow to
     // makes the first Adams steps fail and restart the cycle.
+    // The retry after a rejected Adams step aims at err ~ 0.8^5 = 0.33, as Dormand-Prince's
+    // (dormand_prince.hpp): a second rejection costs as much as the first.
+    if (!accepted && !starting_) return h * std::clamp(0.8 * std::pow(std::max(error, 1.0e-10), -0.2), 0.2, 1.0);
     if (!accepted || starting_) return h * elementary_step_factor(error, 0.2, 0.2, 1.0);
     // Accepted Adams step: PI control (Gustafsson 1991; Hairer & Wanner II, Sec. IV.2,
     // Eq. (2.43c)) with beta = 0.08, which damps the accept/reject cycling of an explicit
