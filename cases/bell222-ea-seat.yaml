@@ -15,7 +15,7 @@ description: >-
 simulation:
   duration: 0.15 s         # the paper reports SI at 0.15 s
   output_interval: 0.5 ms
-  integrator: dormand_prince   # as cami-sled (the paper used Adams-Moulton)
+  integrator: adams_moulton    # the paper's, as cami-sled (docs/validation.md "Numerical convergence")
 crash:
   pulse:
     shape: trapezoid       # "approximately trapezoidal" (paper)
