@@ -5,9 +5,9 @@
 //
 // Starter: the paper starts (and here restarts) the history with classical RK4; its error
 // estimate by step doubling costs 11 evaluations a step. Since session 14 the starting steps are
-// Dormand-Prince 5(4) steps (dormand_prince.hpp, 6 evaluations with FSAL, the same order of
-// local error as RK4's): on cami-sled ~120 starting steps over 39 restarts were a quarter of
-// the run's evaluations.
+// Dormand-Prince 5(4) steps (dormand_prince.hpp: 6 evaluations a step with FSAL, its own error
+// estimate, a higher order than RK4's): on cami-sled ~120 starting steps over 39 restarts had
+// been a quarter of the run's evaluations.
 //
 // With the last four accepted points t_n, t_{n-1}, t_{n-2}, t_{n-3} (any spacing) and h:
 //   P: y^p = y_n + int_{t_n}^{t_n+h} p(t) dt,  p = cubic through f at t_n .. t_{n-3}  (AB4)
@@ -223,13 +223,13 @@ class AdamsMoultonStepper {
       push_point(t, f_hist(0), g_hist(0));
       rejections_in_row_ = 0;
     }
-    // The starter keeps its step (no growth): a one-step method's error constant is far smaller
-    // than ABM4's (Milne: 19/270 of the predictor-corrector gap), so a step it would grow to
-    // makes the first Adams steps fail and restart the cycle.
     // The retry after a rejected Adams step aims at err ~ 0.8^5 = 0.33, as Dormand-Prince's
     // (dormand_prince.hpp): a second rejection costs as much as the first.
     if (!accepted && !starting_) return h * std::clamp(0.8 * std::pow(std::max(error, 1.0e-10), -0.2), 0.2, 1.0);
-    if (!accepted || starting_) return h * elementary_step_factor(error, 0.2, 0.2, 1.0);
+    // The starter keeps its step (no growth): a one-step method's error constant is far smaller
+    // than ABM4's (Milne: 19/270 of the predictor-corrector gap), so a step it would grow to
+    // makes the first Adams steps fail and restart the cycle.
+    if (starting_) return h * elementary_step_factor(error, 0.2, 0.2, 1.0);
     // Accepted Adams step: PI control (Gustafsson 1991; Hairer & Wanner II, Sec. IV.2,
     // Eq. (2.43c)) with beta = 0.08, which damps the accept/reject cycling of an explicit
     // method at its stability limit (stiff contacts).

@@ -168,8 +168,9 @@ void evaluate_outputs(const Model& m, SimData& d, double t, const SimState& y) {
 
 // The crash's system: SimSystem, plus the injury record's channels after every derivative
 // evaluation (stage outputs, integrate/ode_system.hpp), which Dormand-Prince and Adams-Moulton
-// interpolate for the Recorder's 20 kHz samples. `enabled` false (RunOptions::evaluate_injury_samples) leaves them
-// out and the Recorder evaluates each sample instead.
+// interpolate for the Recorder's 20 kHz samples. `enabled` false
+// (RunOptions::evaluate_injury_samples) leaves them out and the Recorder evaluates each sample
+// instead.
 struct CrashSystem : SimSystem {
   using Outputs = InjurySample;
   bool enabled = true;
