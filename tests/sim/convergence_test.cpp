@@ -64,8 +64,9 @@ void expect_within(const std::map<std::string, double>& a, const std::map<std::s
   }
 }
 
-// The case runs Adams-Moulton (the paper's method, cases/cami-sled.yaml); Dormand-Prince, the
-// program's default, is held to the same check.
+// The case runs Adams-Moulton (the paper's method and the program's default,
+// cases/cami-sled.yaml); Dormand-Prince, which the certification cases run, is held to the same
+// check.
 TEST(Convergence, CamiSledPeaksWithinOnePercentOnTighteningAndBetweenIntegrators) {
   const Model m = compile_model(load_case(std::string(SEATSIM_SOURCE_DIR) + "/cases/cami-sled.yaml"));
   ASSERT_EQ(m.sim.integrator, "adams_moulton");
