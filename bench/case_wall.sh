@@ -8,6 +8,11 @@
 # script, not a timed test.
 #   bash bench/case_wall.sh [-n N] [-c CASE] BIN [BIN2]
 # (defaults: N = 30, CASE = cases/cami-sled.yaml, BIN = build/seatsim)
+# Each round also times a fixed workload that never changes with seatsim's code
+# (bench/machine_state_kernel.cpp, compiled here by clang++ -O2): its median says which state the
+# shared machine was in. An indicator, not a normaliser: over 15 minutes its per-minute median
+# ranged 43-76 ms, and cami-sled's followed it (correlation 0.75) at 0.80-0.99 of it, but another
+# time 1.28 of it (docs/performance.md "Session 15"); compare builds by alternating them.
 set -euo pipefail
 n=30
 case_file=cases/cami-sled.yaml
@@ -46,16 +51,34 @@ stats() {
       (NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2), v[int((3 * NR + 3) / 4)], v[NR] }'
 }
 
+kernel_ms() {
+  local t0 t1
+  t0=${EPOCHREALTIME/./}
+  "${pin[@]}" "$work/kernel" > /dev/null
+  t1=${EPOCHREALTIME/./}
+  awk -v us=$((t1 - t0)) 'BEGIN { printf "%.3f\n", us / 1000 }'
+}
+kernel_cxx=c++
+command -v clang++ > /dev/null && kernel_cxx=clang++  # the project's compiler (tools/deps.sh installs it)
+"$kernel_cxx" -O2 -o "$work/kernel" "$(dirname "$0")/machine_state_kernel.cpp"
+
 echo "case $case_file, $n runs per binary${pin:+ on core 0}, load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 for k in "${!bins[@]}"; do run_ms "${bins[k]}" "$work/out$k" > /dev/null; done  # warm the page cache
 declare -a times
+kernel_times=""
 for ((i = 0; i < n; ++i)); do
   for k in "${!bins[@]}"; do times[k]+="$(run_ms "${bins[k]}" "$work/out$k")"$'\n'; done
+  kernel_times+="$(kernel_ms)"$'\n'
 done
+median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2)}'; }
+kernel_median=$(printf '%s' "$kernel_times" | median)
+printf '%-40s %s\n' "machine-state kernel (fixed work)" "$(printf '%s' "$kernel_times" | stats)"
 declare -a medians
 for k in "${!bins[@]}"; do
   printf '%-40s %s\n' "${bins[k]}" "$(printf '%s' "${times[k]}" | stats)"
-  medians[k]=$(printf '%s' "${times[k]}" | sort -g | awk '{v[NR] = $1} END {print (NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2)}')
+  medians[k]=$(printf '%s' "${times[k]}" | median)
+  awk -v a="${medians[k]}" -v b="$kernel_median" -v na="${bins[k]}" \
+    'BEGIN { printf "  %s median / kernel median: %.3f\n", na, a / b }'
 done
 if [[ ${#bins[@]} -eq 2 ]]; then
   awk -v a="${medians[0]}" -v b="${medians[1]}" -v na="${bins[0]}" -v nb="${bins[1]}" \
