@@ -10,9 +10,9 @@
 namespace seatsim {
 
 enum class IntegrationMethod {
-  adams_moulton,   // variable-coefficient Adams-Bashforth-Moulton 4 (PECE), RK4 start (paper)
+  adams_moulton,   // variable-coefficient Adams-Bashforth-Moulton 4 (PECE), Dormand-Prince start (the paper's: RK4)
   dormand_prince,  // embedded Runge-Kutta 5(4), FSAL, PI control, 4th-order dense output
-  runge_kutta4,    // classical RK4 alone (step doubling for error control); the ABM starter
+  runge_kutta4,    // classical RK4 alone (step doubling for error control); the paper's ABM starter
   chebyshev_rkc,   // Runge-Kutta-Chebyshev, 2nd order, s stages for stiff real modes (the settle)
 };
 
