@@ -130,7 +130,8 @@ std::size_t compact_candidates(const double* row, std::size_t ns, std::uint32_t*
 
 }  // namespace contact_broad_phase
 
-std::size_t find_candidate_pairs(const ContactModel& m, ContactState& s, double t, const ContactInputs& in, bool all_planes) {
+std::size_t find_candidate_pairs(const ContactModel& m, ContactState& s, double t, const ContactInputs& in, bool all_planes,
+                                 std::uint32_t* list) {
   using namespace contact_broad_phase;
   const std::size_t ns = m.surfaces.size();
   const std::size_t padded = padded_surface_count(ns);  // the row loops' length: no scalar tails
@@ -146,7 +147,6 @@ std::size_t find_candidate_pairs(const ContactModel& m, ContactState& s, double 
   const Columns xyzr{x, y, z, radius};
   double* row = s.cell_test.data();
 
-  std::uint32_t* list = s.touching.data();
   std::size_t candidates = 0;
   for (std::size_t i = 0; i < m.planes.size(); ++i) {
     const ContactPlane& plane = m.planes[i];

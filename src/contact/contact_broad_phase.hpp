@@ -9,12 +9,13 @@
 
 namespace seatsim {
 
-// Writes the candidate pairs to s.touching[0 .. returned count), grouped by plane (model order of
+// Writes the candidate pairs to list[0 .. returned count) (room for every pair), grouped by plane (model order of
 // the planes, ascending pair index within a plane). Conservative: every pair whose surface crosses
 // its plane's (infinite) surface, penetration_depth > 0, is a candidate. Builds s.world_planes
 // for the planes that pass the occupant box test. Planes not yet deployed at t are skipped unless
 // `all_planes` (commit: a surface already past a bag's face when it deploys must be known).
-std::size_t find_candidate_pairs(const ContactModel&, ContactState&, double t, const ContactInputs&, bool all_planes);
+std::size_t find_candidate_pairs(const ContactModel&, ContactState&, double t, const ContactInputs&, bool all_planes,
+                                 std::uint32_t* list);
 
 // Second, tighter test of one candidate against its world plane, with the support of the surface's
 // bounding ellipsoid (axes2 = bounding_ellipsoid_axes2; exact for ellipsoids and spheres; no

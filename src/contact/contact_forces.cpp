@@ -94,9 +94,14 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
   std::fill(s.surface_ready.begin(), s.surface_ready.end(), std::uint8_t{0});
   s.touching_count = 0;
   if (commit) std::fill(s.geometry.begin(), s.geometry.end(), std::uint8_t{kClear});
+  // An evaluation's number and time, to which it ties the pairs it measures (commit_pair_geometry).
+  if (!commit) {
+    ++s.evaluation;
+    s.evaluation_time = t;
+  }
   // The candidates, grouped by plane; the narrow phase on the short list, in place.
   std::uint32_t* list = s.touching.data();
-  const std::size_t candidates = find_candidate_pairs(m, s, t, in, commit);
+  const std::size_t candidates = find_candidate_pairs(m, s, t, in, commit, list);
   for (std::size_t i = 0; i < candidates; ++i) {
     const std::uint32_t k = list[i];
     const std::size_t pl = static_cast<std::size_t>(m.pairs[k].plane);
@@ -116,7 +121,12 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
       continue;
     const PairGeometry g = compute_pair_result(m, s, k, t, in);
     s.contact_hint[k] = s.results[k].in_contact ? 1 : 0;
-    if (commit) s.geometry[k] = g;
+    if (commit) {
+      s.geometry[k] = g;
+    } else {
+      s.measured_in[k] = s.evaluation;
+      s.measured_geometry[k] = g;
+    }
     if (s.results[k].in_contact) list[s.touching_count++] = k;
   }
   // Back to ascending pair index (insertion sort: a few pairs, already sorted within each plane).
@@ -125,6 +135,41 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
     std::size_t j = i;
     for (; j > 0 && list[j - 1] > k; --j) list[j] = list[j - 1];
     list[j] = k;
+  }
+}
+
+// A commit's geometry at the inputs of the last evaluation (commit_contacts, `evaluated`): the
+// same as compute_pair_results with `commit` gives, bit for bit, measuring only what that
+// evaluation did not. A pair's measurement depends on the inputs and the committed state alone,
+// so the pairs the evaluation measured keep its results and geometry. The commit's broad phase
+// also takes the planes not yet deployed, and pairs beyond an edge (an evaluation skips both):
+// measured here, they are never in contact (compute_pair_result returns before), so the
+// evaluation's touching pairs are the commit's. On cami-sled this spared ~half of each commit's
+// contact work (docs/performance.md, "Session 15").
+void commit_pair_geometry(const ContactModel& m, ContactState& s, double t, const ContactInputs& in) {
+  std::fill(s.geometry.begin(), s.geometry.end(), std::uint8_t{kClear});
+  std::uint32_t* list = s.commit_candidates.data();
+  const std::size_t candidates = find_candidate_pairs(m, s, t, in, true, list);
+  for (std::size_t i = 0; i < candidates; ++i) {
+    const std::uint32_t k = list[i];
+    if (s.measured_in[k] == s.evaluation) {
+      s.geometry[k] = s.measured_geometry[k];
+      continue;
+    }
+    const std::size_t pl = static_cast<std::size_t>(m.pairs[k].plane);
+    const auto sf = static_cast<std::size_t>(m.pairs[k].surface);
+    // surface_ready still holds the evaluation's surfaces (the same inputs): only the others.
+    if (!s.surface_ready[sf]) {
+      const ContactSurface& surface = m.surfaces[sf];
+      const RigidMotion& seg = in.segments[static_cast<std::size_t>(surface.segment)];
+      complete_surface_motion(surface, seg, surface_centre(surface, seg), s.surface_motion[sf]);
+      s.surface_ready[sf] = 1;
+    }
+    if (!s.contact_hint[k] && surely_apart(s.world_planes[pl], s.surface_motion[sf], s.surface_form_axes2[sf], false))
+      continue;
+    s.geometry[k] = compute_pair_result(m, s, k, t, in);
+    assert(!s.results[k].in_contact);
+    s.contact_hint[k] = 0;
   }
 }
 
@@ -174,8 +219,10 @@ void evaluate_contacts(const ContactModel& m, ContactState& s, double t, const C
   }
 }
 
-void commit_contacts(const ContactModel& m, ContactState& s, double t, const ContactInputs& in) {
-  compute_pair_results(m, s, t, in, true);
+void commit_contacts(const ContactModel& m, ContactState& s, double t, const ContactInputs& in, bool evaluated) {
+  // `evaluated` vouches that the last evaluation was at these inputs; its time must agree.
+  if (evaluated && s.evaluation > 0 && std::memcmp(&s.evaluation_time, &t, sizeof t) == 0) commit_pair_geometry(m, s, t, in);
+  else compute_pair_results(m, s, t, in, true);
   const RigidMotion& aircraft = in.frames[static_cast<std::size_t>(m.aircraft_frame)];
   const std::size_t np = m.pairs.size();
   for (std::size_t k = 0; k < np; ++k) {

@@ -28,6 +28,9 @@ void evaluate_contacts(const ContactModel&, ContactState&, double time, const Co
 
 // Accepts a step: evaluates at the accepted state (t, poses), advances each pair's
 // force-deflection state and records contact events (start, impact velocity and point, peaks, end).
-void commit_contacts(const ContactModel&, ContactState&, double time, const ContactInputs&);
+// `evaluated`: the caller vouches that the last evaluate_contacts of this state was at these
+// same inputs (and committed state); the commit then measures only what that evaluation did not,
+// with the same result bit for bit (sim/step.cpp's accept_step, which evaluates there first).
+void commit_contacts(const ContactModel&, ContactState&, double time, const ContactInputs&, bool evaluated = false);
 
 }  // namespace seatsim

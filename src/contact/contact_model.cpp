@@ -156,6 +156,9 @@ ContactState make_contact_state(const ContactModel& m) {
   for (std::size_t k = 0; k < m.pairs.size(); ++k) s.cell_pairs[next[cell(m.pairs[k])]++] = static_cast<std::uint32_t>(k);
   s.contact_hint.assign(m.pairs.size(), 0);
   s.touching.assign(m.pairs.size(), 0);
+  s.measured_in.assign(m.pairs.size(), 0);  // evaluation 0 is none: the first is 1
+  s.measured_geometry.assign(m.pairs.size(), 0);
+  s.commit_candidates.assign(m.pairs.size(), 0);
   s.open_event.assign(m.pairs.size(), -1);
   s.events.reserve(m.event_capacity);
   return s;

@@ -157,6 +157,12 @@ struct ContactState {
   std::vector<std::uint8_t> contact_hint;      // (pairs) in contact when last measured (a hint: may be stale)
   std::vector<std::uint32_t> touching;         // indices of the pairs in contact at the last evaluation
   std::size_t touching_count = 0;
+  // What the last evaluation measured, for a commit at its inputs (commit_contacts, `evaluated`):
+  std::uint64_t evaluation = 0;                // evaluations so far (compute_pair_results without commit)
+  double evaluation_time = 0.0;                // s, the last one's t
+  std::vector<std::uint64_t> measured_in;      // (pairs) the evaluation in which the pair was last measured
+  std::vector<std::uint8_t> measured_geometry; // (pairs) its PairGeometry then
+  std::vector<std::uint32_t> commit_candidates;  // (pairs) scratch: the broad phase of such a commit
   // commit_contacts: events, and the open event of each pair (-1: none).
   std::vector<ContactEvent> events;      // capacity model.event_capacity, never grows in a step
   std::vector<int> open_event;

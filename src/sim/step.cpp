@@ -223,7 +223,8 @@ bool accept_step(const Model& m, SimData& d, double t, const SimState& y) {
     evaluate_step(m, d, t, y, scratch, EvaluationUse::forces_only);
   }
   ++d.history;  // from here the committed state changes: no earlier evaluation is current
-  commit_contacts(m.contact, d.contact, t, contact_inputs(d));
+  // d's last evaluation (of the contacts too) was at (t, y): the commit measures only what it did not.
+  commit_contacts(m.contact, d.contact, t, contact_inputs(d), true);
   bool moved = false;
   if (d.belts_active) {
     commit_restraint_state(m.restraint, d.restraint, d.restraint_input, d.restraint_forces, t, t - d.t_last_accept);

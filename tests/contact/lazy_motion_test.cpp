@@ -8,6 +8,7 @@
 //   begin, end, cross edges and meet a plane deployed late;
 // - the contact hint that lets a pair in contact skip surely_apart: hints all set and all clear
 //   against the run's own, same results bit for bit;
+// - commit_contacts reusing the evaluation at its inputs against the full commit;
 // - the broad phase's padded columns: surface counts 1..9 against brute force.
 #include <gtest/gtest.h>
 
@@ -208,6 +209,47 @@ TEST(LazyMotion, CommitSkippingPairsAtRestEqualsCommittingEveryPair) {
   EXPECT_GT(skipped, 10000);
   EXPECT_GT(events, 100);
   EXPECT_GT(behind, 100);
+}
+
+// commit_contacts told that the last evaluation was at its inputs (`evaluated`, what accept_step
+// vouches) measures only the pairs that evaluation did not: the planes not yet deployed and the
+// pairs beyond an edge. Against the full commit after the same evaluation: the same committed
+// state, geometry and touching pairs bit for bit, along scenes whose pairs cross the edges of the
+// wall and the late bag, and meet the bag before it deploys.
+TEST(LazyMotion, CommitReusingTheEvaluationEqualsTheFullCommit) {
+  using namespace lazy_motion_test;
+  std::mt19937 rng(59);
+  std::uniform_real_distribution<double> u(0.0, 6.3);
+  long beyond_edge = 0, undeployed = 0, touching = 0;
+  for (int scene = 0; scene < 10; ++scene) {
+    Scene s = make_scene(rng, 5 + scene);
+    ContactState full = s.state;
+    const std::vector<double> phase = {u(rng), u(rng), u(rng)};
+    std::vector<SegmentWrench> w(kSegments);
+    for (int step = 0; step < 150; ++step) {
+      const double t = 1e-3 * step;
+      pose_at(s, t, phase);
+      evaluate_contacts(s.model, s.state, t, s.inputs(), s.wrenches);
+      evaluate_contacts(s.model, full, t, s.inputs(), w);
+      commit_contacts(s.model, s.state, t, s.inputs(), true);
+      commit_contacts(s.model, full, t, s.inputs(), false);
+      ASSERT_TRUE(same_state(s.state, full)) << "scene " << scene << " step " << step;
+      ASSERT_EQ(s.state.geometry, full.geometry) << "scene " << scene << " step " << step;
+      ASSERT_EQ(s.state.contact_hint, full.contact_hint) << "scene " << scene << " step " << step;
+      ASSERT_EQ(s.state.touching_count, full.touching_count);
+      for (std::size_t i = 0; i < full.touching_count; ++i) ASSERT_EQ(s.state.touching[i], full.touching[i]);
+      for (std::size_t k = 0; k < full.geometry.size(); ++k) {
+        const bool bag = s.model.pairs[k].plane == 3;  // make_scene: floor, wall, cabin, bag
+        beyond_edge += full.geometry[k] == 1;           // kOutsideBounds
+        undeployed += bag && t < 0.05 && full.geometry[k] != 0;
+      }
+      touching += static_cast<long>(full.touching_count);
+    }
+  }
+  // The commit's own measurements are exercised (not a test that cannot fail).
+  EXPECT_GT(beyond_edge, 100);
+  EXPECT_GT(undeployed, 50);
+  EXPECT_GT(touching, 1000);
 }
 
 TEST(LazyMotion, ContactHintsChangeNoResult) {
