@@ -84,6 +84,18 @@ PairGeometry compute_pair_result(const ContactModel& m, ContactState& s, std::si
   return kInsideBounds;
 }
 
+// Pair k's surface, its full motion in s.surface_motion (computed unless surface_ready says so).
+std::size_t ready_surface(const ContactModel& m, ContactState& s, std::uint32_t k, const ContactInputs& in) {
+  const auto sf = static_cast<std::size_t>(m.pairs[k].surface);
+  if (!s.surface_ready[sf]) {
+    const ContactSurface& surface = m.surfaces[sf];
+    const RigidMotion& seg = in.segments[static_cast<std::size_t>(surface.segment)];
+    complete_surface_motion(surface, seg, surface_centre(surface, seg), s.surface_motion[sf]);
+    s.surface_ready[sf] = 1;
+  }
+  return sf;
+}
+
 // All pairs: broad phase, then the narrow phase for the candidates; keeps the list of touching
 // pairs (ascending pair index, the order their forces are summed in) so that only they are
 // written. `commit`: also measures undeployed planes and stores every pair's geometry in
@@ -108,13 +120,7 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
     // The exact depth only for pairs that may touch: not surely in front of the plane, nor (in an
     // evaluation; a commit records every crossing pair's geometry) wholly beyond an edge.
     // The surface's full motion, once per evaluation, for the surfaces that have candidates.
-    const auto sf = static_cast<std::size_t>(m.pairs[k].surface);
-    if (!s.surface_ready[sf]) {
-      const ContactSurface& surface = m.surfaces[sf];
-      const RigidMotion& seg = in.segments[static_cast<std::size_t>(surface.segment)];
-      complete_surface_motion(surface, seg, surface_centre(surface, seg), s.surface_motion[sf]);
-      s.surface_ready[sf] = 1;
-    }
+    const std::size_t sf = ready_surface(m, s, k, in);
     // The test only spares the exact depth of pairs apart: a pair in contact when last measured
     // most likely still is, and goes straight to it (either way the same result).
     if (!s.contact_hint[k] && surely_apart(s.world_planes[pl], s.surface_motion[sf], s.surface_form_axes2[sf], !commit))
@@ -157,14 +163,8 @@ void commit_pair_geometry(const ContactModel& m, ContactState& s, double t, cons
       continue;
     }
     const std::size_t pl = static_cast<std::size_t>(m.pairs[k].plane);
-    const auto sf = static_cast<std::size_t>(m.pairs[k].surface);
     // surface_ready still holds the evaluation's surfaces (the same inputs): only the others.
-    if (!s.surface_ready[sf]) {
-      const ContactSurface& surface = m.surfaces[sf];
-      const RigidMotion& seg = in.segments[static_cast<std::size_t>(surface.segment)];
-      complete_surface_motion(surface, seg, surface_centre(surface, seg), s.surface_motion[sf]);
-      s.surface_ready[sf] = 1;
-    }
+    const std::size_t sf = ready_surface(m, s, k, in);
     if (!s.contact_hint[k] && surely_apart(s.world_planes[pl], s.surface_motion[sf], s.surface_form_axes2[sf], false))
       continue;
     s.geometry[k] = compute_pair_result(m, s, k, t, in);
