@@ -150,8 +150,8 @@ void compute_pair_results(const ContactModel& m, ContactState& s, double t, cons
 // so the pairs the evaluation measured keep its results and geometry. The commit's broad phase
 // also takes the planes not yet deployed, and pairs beyond an edge (an evaluation skips both):
 // measured here, they are never in contact (compute_pair_result returns before), so the
-// evaluation's touching pairs are the commit's. On cami-sled this spared ~half of each commit's
-// contact work (docs/performance.md, "Session 15").
+// evaluation's touching pairs are the commit's. On cami-sled the commits took 9.3M instructions
+// before, 6.2M so (docs/performance.md, "Session 15"); the broad phase is the rest.
 void commit_pair_geometry(const ContactModel& m, ContactState& s, double t, const ContactInputs& in) {
   std::fill(s.geometry.begin(), s.geometry.end(), std::uint8_t{kClear});
   std::uint32_t* list = s.commit_candidates.data();
