@@ -11,8 +11,8 @@
 # Each round also times a fixed workload that never changes with seatsim's code
 # (bench/machine_state_kernel.cpp, compiled here by clang++ -O2): its median says which state the
 # shared machine was in. An indicator, not a normaliser: over 15 minutes its per-minute median
-# ranged 43-76 ms, and cami-sled's followed it (correlation 0.75) at 0.80-0.99 of it, but another
-# time 1.28 of it (docs/performance.md "Session 15"); compare builds by alternating them.
+# ranged 43-76 ms, and cami-sled's followed it (correlation 0.75) at 0.80-0.99 of it, not at one
+# fixed ratio (docs/performance.md "Session 15"); compare builds by alternating them.
 set -euo pipefail
 n=30
 case_file=cases/cami-sled.yaml
